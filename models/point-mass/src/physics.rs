@@ -1,0 +1,457 @@
+//! Nonlinear Aircraft Performance Equations of a point mass over a flat
+//! Earth (seed 001, ODE4HERA, eqs. 1–6; with zero bank they reduce to
+//! eqs. 7–10), with body-axis thrust, a side force, bank, and first-order
+//! lags on angle of attack and bank. Smooth everywhere: no branch on a
+//! continuous quantity.
+
+use environment::{air_data, Atmosphere, SmoothIsa};
+
+/// Aircraft and environment parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aircraft {
+    /// Wing reference area S [m²].
+    pub wing_area: f64,
+    /// Lift coefficient at zero angle of attack CL0 [1].
+    pub cl0: f64,
+    /// Lift slope CLα [1/rad].
+    pub cl_alpha: f64,
+    /// Maximum lift coefficient CLmax [1].
+    pub cl_max: f64,
+    /// Sharpness κ of the smooth lift saturation [1].
+    pub cl_sharpness: f64,
+    /// Zero-lift drag coefficient CD0 [1].
+    pub cd0: f64,
+    /// Induced drag factor k = 1/(π·AR·e) [1].
+    pub k: f64,
+    /// Gravity g [m/s²] (9.81 in the seed).
+    pub g: f64,
+    /// Angle-of-attack lag τα [s].
+    pub tau_alpha: f64,
+    /// Bank lag τμ [s].
+    pub tau_bank: f64,
+    /// ISA temperature offset ΔT [K].
+    pub temperature_offset: f64,
+}
+
+impl Default for Aircraft {
+    /// UERA / ATR 72-600 data of `reference/uera.md`.
+    fn default() -> Self {
+        Aircraft {
+            wing_area: 61.0,
+            cl0: 0.25,
+            cl_alpha: 5.157,
+            cl_max: 1.5,
+            cl_sharpness: 20.0,
+            cd0: 0.0306,
+            k: 0.03197,
+            g: 9.81,
+            tau_alpha: 0.5,
+            tau_bank: 1.0,
+            temperature_offset: 0.0,
+        }
+    }
+}
+
+/// Inputs held over a step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    /// Thrust in body axes (x forward, y right, z down) [N].
+    pub thrust: [f64; 3],
+    /// Fuel mass flow [kg/s].
+    pub fuel_flow: f64,
+    /// Commanded angle of attack [rad].
+    pub alpha_command: f64,
+    /// Commanded bank angle [rad].
+    pub bank_command: f64,
+}
+
+/// State vector indices.
+pub mod ix {
+    /// True airspeed V [m/s].
+    pub const V: usize = 0;
+    /// Flight path angle γ [rad].
+    pub const GAMMA: usize = 1;
+    /// Heading (track) angle χ [rad].
+    pub const CHI: usize = 2;
+    /// North position [m].
+    pub const NORTH: usize = 3;
+    /// East position [m].
+    pub const EAST: usize = 4;
+    /// Geometric altitude h [m].
+    pub const H: usize = 5;
+    /// Mass m [kg].
+    pub const MASS: usize = 6;
+    /// Angle of attack α [rad].
+    pub const ALPHA: usize = 7;
+    /// Bank angle μ [rad].
+    pub const BANK: usize = 8;
+}
+
+/// Number of states.
+pub const N: usize = 9;
+
+/// Lift coefficient without a stall break (`reference/uera.md`):
+/// CL = −(1/κ)·ln(e^(−κ·CL_lin) + e^(−κ·CLmax)), evaluated as
+/// CL_lin − softplus(CL_lin − CLmax)/κ·… in a form that never overflows.
+#[inline]
+pub fn lift_coefficient(ac: &Aircraft, alpha: f64) -> f64 {
+    let cl_lin = ac.cl0 + ac.cl_alpha * alpha;
+    // −(1/κ) ln(e^{−κa} + e^{−κb}) = min(a,b) − (1/κ) ln(1 + e^{−κ|a−b|})
+    let d = cl_lin - ac.cl_max;
+    cl_lin.min(ac.cl_max) - (-ac.cl_sharpness * d.abs()).exp().ln_1p() / ac.cl_sharpness
+}
+
+/// Aerodynamic and propulsive forces in the flight-path frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forces {
+    /// Dynamic pressure q [Pa].
+    pub q: f64,
+    /// Lift coefficient [1].
+    pub cl: f64,
+    /// Drag coefficient [1].
+    pub cd: f64,
+    /// Lift L [N].
+    pub lift: f64,
+    /// Drag D [N].
+    pub drag: f64,
+    /// Force along the velocity: Tx·cosα + Tz·sinα − D [N].
+    pub along: f64,
+    /// Force normal to the path in the symmetry plane (lift direction):
+    /// L + Tx·sinα − Tz·cosα [N].
+    pub normal: f64,
+    /// Side force along body y: Ty [N].
+    pub side: f64,
+}
+
+/// Forces at state `x` with air density `rho`.
+#[inline]
+pub fn forces(ac: &Aircraft, u: &Inputs, x: &[f64; N], rho: f64) -> Forces {
+    let v = x[ix::V];
+    let alpha = x[ix::ALPHA];
+    let (sa, ca) = alpha.sin_cos();
+    let q = 0.5 * rho * v * v;
+    let cl = lift_coefficient(ac, alpha);
+    let cd = ac.cd0 + ac.k * cl * cl;
+    let lift = q * ac.wing_area * cl;
+    let drag = q * ac.wing_area * cd;
+    let [tx, ty, tz] = u.thrust;
+    Forces {
+        q,
+        cl,
+        cd,
+        lift,
+        drag,
+        along: tx * ca + tz * sa - drag,
+        normal: lift + tx * sa - tz * ca,
+        side: ty,
+    }
+}
+
+/// The right-hand side ẋ = f(x, u) (eqs. 1–6 with thrust, side force and lags).
+#[inline]
+pub fn derivatives(ac: &Aircraft, atm: &SmoothIsa, u: &Inputs, x: &[f64; N], dx: &mut [f64; N]) {
+    let v = x[ix::V];
+    let gamma = x[ix::GAMMA];
+    let chi = x[ix::CHI];
+    let m = x[ix::MASS];
+    let mu = x[ix::BANK];
+    let air = atm.at_geometric(x[ix::H]);
+    let f = forces(ac, u, x, air.density);
+    let (sg, cg) = gamma.sin_cos();
+    let (sc, cc) = chi.sin_cos();
+    let (sm, cm) = mu.sin_cos();
+    // eq. 1: V̇ = (T − D)/m − g sin γ (T the along-track thrust)
+    dx[ix::V] = f.along / m - ac.g * sg;
+    // eq. 2: γ̇ = (N cos μ − Y sin μ − m g cos γ)/(m V)
+    dx[ix::GAMMA] = (f.normal * cm - f.side * sm - m * ac.g * cg) / (m * v);
+    // eq. 3: χ̇ = (N sin μ + Y cos μ)/(m V cos γ)
+    dx[ix::CHI] = (f.normal * sm + f.side * cm) / (m * v * cg);
+    // eqs. 4–6
+    dx[ix::NORTH] = v * cg * cc;
+    dx[ix::EAST] = v * cg * sc;
+    dx[ix::H] = v * sg;
+    dx[ix::MASS] = -u.fuel_flow;
+    dx[ix::ALPHA] = (u.alpha_command - x[ix::ALPHA]) / ac.tau_alpha;
+    dx[ix::BANK] = (u.bank_command - mu) / ac.tau_bank;
+}
+
+/// Everything the FMU outputs, computed from the state and inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Position NED [m].
+    pub position: [f64; 3],
+    /// Velocity NED [m/s].
+    pub velocity: [f64; 3],
+    /// Acceleration NED [m/s²].
+    pub acceleration: [f64; 3],
+    /// Resultant force (aerodynamic + thrust + gravity) NED [N].
+    pub total_force: [f64; 3],
+    /// Altitude [m].
+    pub altitude: f64,
+    /// True airspeed [m/s].
+    pub true_airspeed: f64,
+    /// Calibrated airspeed [m/s].
+    pub calibrated_airspeed: f64,
+    /// Mach number [1].
+    pub mach: f64,
+    /// Flight path angle [rad].
+    pub flight_path_angle: f64,
+    /// Heading [rad].
+    pub heading: f64,
+    /// Bank [rad].
+    pub bank: f64,
+    /// Angle of attack [rad].
+    pub alpha: f64,
+    /// Static pressure [Pa].
+    pub static_pressure: f64,
+    /// Total pressure [Pa].
+    pub total_pressure: f64,
+    /// Dynamic pressure [Pa].
+    pub dynamic_pressure: f64,
+    /// Static temperature [K].
+    pub static_temperature: f64,
+    /// Total temperature [K].
+    pub total_temperature: f64,
+    /// Density [kg/m³].
+    pub density: f64,
+    /// Speed of sound [m/s].
+    pub speed_of_sound: f64,
+    /// Lift [N].
+    pub lift: f64,
+    /// Drag [N].
+    pub drag: f64,
+    /// Lift coefficient [1].
+    pub cl: f64,
+    /// Drag coefficient [1].
+    pub cd: f64,
+    /// Load factor along the lift axis, normal force / weight [1].
+    pub load_factor: f64,
+    /// Mass [kg].
+    pub mass: f64,
+}
+
+/// Output equations.
+pub fn outputs(ac: &Aircraft, atm: &SmoothIsa, u: &Inputs, x: &[f64; N]) -> Outputs {
+    let mut dx = [0.0; N];
+    derivatives(ac, atm, u, x, &mut dx);
+    let v = x[ix::V];
+    let (sg, cg) = x[ix::GAMMA].sin_cos();
+    let (sc, cc) = x[ix::CHI].sin_cos();
+    let air = atm.at_geometric(x[ix::H]);
+    let f = forces(ac, u, x, air.density);
+    let m = x[ix::MASS];
+    let mach = air_data::mach(v, air.speed_of_sound);
+    let (vd, gd, cd) = (dx[ix::V], dx[ix::GAMMA], dx[ix::CHI]);
+    // d/dt of (V cosγ cosχ, V cosγ sinχ, −V sinγ)
+    let acceleration = [
+        vd * cg * cc - v * sg * gd * cc - v * cg * sc * cd,
+        vd * cg * sc - v * sg * gd * sc + v * cg * cc * cd,
+        -(vd * sg + v * cg * gd),
+    ];
+    let impact = air_data::impact_pressure(air.pressure, mach);
+    Outputs {
+        position: [x[ix::NORTH], x[ix::EAST], -x[ix::H]],
+        velocity: [v * cg * cc, v * cg * sc, -v * sg],
+        acceleration,
+        total_force: acceleration.map(|a| m * a),
+        altitude: x[ix::H],
+        true_airspeed: v,
+        calibrated_airspeed: air_data::calibrated_airspeed(impact),
+        mach,
+        flight_path_angle: x[ix::GAMMA],
+        heading: x[ix::CHI],
+        bank: x[ix::BANK],
+        alpha: x[ix::ALPHA],
+        static_pressure: air.pressure,
+        total_pressure: air_data::total_pressure(air.pressure, mach),
+        dynamic_pressure: f.q,
+        static_temperature: air.temperature,
+        total_temperature: air_data::total_temperature(air.temperature, mach),
+        density: air.density,
+        speed_of_sound: air.speed_of_sound,
+        lift: f.lift,
+        drag: f.drag,
+        cl: f.cl,
+        cd: f.cd,
+        load_factor: f.normal / (m * ac.g),
+        mass: m,
+    }
+}
+
+/// Angle of attack and body-x thrust for steady straight flight (V̇ = γ̇ = 0,
+/// zero bank, Ty = Tz = 0) at airspeed `v`, flight path angle `gamma`, mass
+/// `m` and density `rho`: Newton's method on
+/// `Tx cosα − D(α) − m g sinγ = 0`, `L(α) + Tx sinα − m g cosγ = 0`.
+pub fn trim(ac: &Aircraft, v: f64, gamma: f64, m: f64, rho: f64) -> Result<(f64, f64), String> {
+    let q_s = 0.5 * rho * v * v * ac.wing_area;
+    let w = m * ac.g;
+    let residual = |alpha: f64, t: f64| {
+        let cl = lift_coefficient(ac, alpha);
+        let cd = ac.cd0 + ac.k * cl * cl;
+        let (sa, ca) = alpha.sin_cos();
+        [
+            t * ca - q_s * cd - w * gamma.sin(),
+            q_s * cl + t * sa - w * gamma.cos(),
+        ]
+    };
+    // Start from lift = weight on the linear part, thrust = drag.
+    let mut alpha = (w * gamma.cos() / q_s - ac.cl0) / ac.cl_alpha;
+    let mut t = q_s * (ac.cd0 + ac.k * (w / q_s).powi(2)) + w * gamma.sin();
+    for _ in 0..50 {
+        let r = residual(alpha, t);
+        if r[0].abs() < 1e-9 * w && r[1].abs() < 1e-9 * w {
+            return Ok((alpha, t));
+        }
+        // Jacobian by central differences (the functions are smooth).
+        let (ha, ht) = (1e-7, 1e-3 * w.max(1.0) * 1e-4);
+        let ra_p = residual(alpha + ha, t);
+        let ra_m = residual(alpha - ha, t);
+        let rt_p = residual(alpha, t + ht);
+        let rt_m = residual(alpha, t - ht);
+        let j = [
+            [
+                (ra_p[0] - ra_m[0]) / (2.0 * ha),
+                (rt_p[0] - rt_m[0]) / (2.0 * ht),
+            ],
+            [
+                (ra_p[1] - ra_m[1]) / (2.0 * ha),
+                (rt_p[1] - rt_m[1]) / (2.0 * ht),
+            ],
+        ];
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if !det.is_finite() || det == 0.0 {
+            break;
+        }
+        alpha -= (j[1][1] * r[0] - j[0][1] * r[1]) / det;
+        t -= (-j[1][0] * r[0] + j[0][0] * r[1]) / det;
+        if !(alpha.is_finite() && t.is_finite()) {
+            break;
+        }
+    }
+    Err(format!(
+        "no steady straight flight found at V = {v} m/s, gamma = {gamma} rad, m = {m} kg, rho = {rho} kg/m3 \
+         (the required lift coefficient may exceed CLmax)"
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use environment::isa::geometric_altitude;
+
+    /// The independent trim point of `reference/uera.md`.
+    #[test]
+    fn trim_matches_the_reference_point() {
+        let ac = Aircraft::default();
+        let atm = SmoothIsa::default();
+        let rho = atm.at_geopotential(7000.0).density;
+        assert!((rho - 0.58950).abs() < 5e-5, "rho {rho}");
+        // Reference (thrust's lift share neglected): q = 5777.1 Pa, CL = W/(qS) = 0.58459,
+        // alpha = 3.718 deg on the linear lift law, D = 14.634 kN.
+        let q = 0.5 * rho * 140.0 * 140.0;
+        assert!((q - 5777.1).abs() < 0.6, "q {q}");
+        let cl_ref = 21000.0 * 9.81 / (q * ac.wing_area);
+        assert!((cl_ref - 0.58459).abs() < 2e-4, "CL {cl_ref}");
+        let alpha_ref = (cl_ref - ac.cl0) / ac.cl_alpha;
+        assert!((lift_coefficient(&ac, alpha_ref) - cl_ref).abs() < 1e-9);
+        assert!(
+            (alpha_ref.to_degrees() - 3.718).abs() < 0.005,
+            "alpha {}",
+            alpha_ref.to_degrees()
+        );
+        let drag = q * ac.wing_area * (ac.cd0 + ac.k * cl_ref * cl_ref);
+        assert!((drag / 14634.0 - 1.0).abs() < 1e-3, "drag {drag}");
+        // Our trim also counts T·sin(alpha) in the lift balance (0.46 % of the weight here).
+        let (alpha, t) = trim(&ac, 140.0, 0.0, 21000.0, rho).unwrap();
+        let cl = lift_coefficient(&ac, alpha);
+        assert!((q * ac.wing_area * cl + t * alpha.sin() - 21000.0 * 9.81).abs() < 1e-3);
+        assert!((cl / cl_ref - 1.0).abs() < 0.006 && cl < cl_ref, "CL {cl}");
+        assert!((t / drag - 1.0).abs() < 0.01, "thrust {t}");
+        // And the residuals are really zero.
+        let x = {
+            let mut x = [0.0; N];
+            x[ix::V] = 140.0;
+            x[ix::H] = geometric_altitude(7000.0);
+            x[ix::MASS] = 21000.0;
+            x[ix::ALPHA] = alpha;
+            x
+        };
+        let u = Inputs {
+            thrust: [t, 0.0, 0.0],
+            alpha_command: alpha,
+            ..Default::default()
+        };
+        let mut dx = [0.0; N];
+        derivatives(&ac, &atm, &u, &x, &mut dx);
+        assert!(
+            dx[ix::V].abs() < 1e-9 && dx[ix::GAMMA].abs() < 1e-10,
+            "{dx:?}"
+        );
+    }
+
+    #[test]
+    fn lift_is_linear_in_normal_flight_and_saturates_smoothly() {
+        let ac = Aircraft::default();
+        let a = 0.05;
+        assert!((lift_coefficient(&ac, a) - (ac.cl0 + ac.cl_alpha * a)).abs() < 1e-9);
+        let high = lift_coefficient(&ac, 1.0);
+        assert!((high - ac.cl_max).abs() < 1e-9 && high <= ac.cl_max);
+        // At the knee the smooth law is ln2/κ below both branches.
+        let knee = (ac.cl_max - ac.cl0) / ac.cl_alpha;
+        assert!(
+            (lift_coefficient(&ac, knee) - (ac.cl_max - std::f64::consts::LN_2 / ac.cl_sharpness))
+                .abs()
+                < 1e-12
+        );
+        // Second differences bounded across the knee (no kink).
+        let h = 1e-4;
+        let mut worst: f64 = 0.0;
+        for i in -200..200 {
+            let x = knee + i as f64 * h;
+            let d2 = (lift_coefficient(&ac, x + h) - 2.0 * lift_coefficient(&ac, x)
+                + lift_coefficient(&ac, x - h))
+                / (h * h);
+            worst = worst.max(d2.abs());
+        }
+        // max |CL''| = κ·CLα²/4 for the log-sum-exp form.
+        assert!(
+            worst <= ac.cl_sharpness * ac.cl_alpha.powi(2) / 4.0 * 1.01,
+            "{worst}"
+        );
+    }
+
+    #[test]
+    fn coordinated_turn_rate() {
+        // Level turn: N cos μ = m g, χ̇ = N sin μ/(m V) = g tan μ / V.
+        let ac = Aircraft::default();
+        let atm = SmoothIsa::default();
+        let mu = 30f64.to_radians();
+        let (v, m) = (140.0, 21000.0);
+        let h = 3000.0;
+        let rho = atm.at_geometric(h).density;
+        // Solve for alpha with L cos μ = m g (thrust along x only, small share).
+        let mut x = [0.0; N];
+        x[ix::V] = v;
+        x[ix::H] = h;
+        x[ix::MASS] = m;
+        x[ix::BANK] = mu;
+        let (alpha, t) = trim(&ac, v, 0.0, m / mu.cos(), rho).unwrap();
+        x[ix::ALPHA] = alpha;
+        let u = Inputs {
+            thrust: [t, 0.0, 0.0],
+            alpha_command: alpha,
+            bank_command: mu,
+            ..Default::default()
+        };
+        let mut dx = [0.0; N];
+        derivatives(&ac, &atm, &u, &x, &mut dx);
+        let expected = ac.g * mu.tan() / v;
+        assert!(
+            (dx[ix::CHI] / expected - 1.0).abs() < 1e-9,
+            "{} vs {}",
+            dx[ix::CHI],
+            expected
+        );
+        assert!(dx[ix::GAMMA].abs() < 1e-9);
+    }
+}
