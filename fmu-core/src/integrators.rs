@@ -107,6 +107,11 @@ fn substep_count(t0: f64, t1: f64, max_step: f64) -> usize {
     if span == 0.0 {
         return 0;
     }
+    // Fast path (the usual FMU case, communication step <= max_step) without
+    // a division; same criterion as below.
+    if span * (1.0 - 1e-12) <= max_step {
+        return 1;
+    }
     let r = (span / max_step * (1.0 - 1e-12)).ceil();
     if r.is_finite() && r >= 1.0 {
         // `as` saturates for absurdly large ratios.
@@ -142,6 +147,10 @@ where
     let n = substep_count(t0, t1, max_step);
     if n == 0 {
         return 0;
+    }
+    if n == 1 {
+        *x = rk4_core(f, t0, t1, t1 - t0, x);
+        return 1;
     }
     let h = (t1 - t0) / n as f64;
     for i in 0..n {
@@ -632,6 +641,7 @@ impl<const N: usize> Dopri5<N> {
     /// [`t_reached`](IntegrationError::t_reached) its time. After
     /// [`IntegrationError::TooManySteps`] the integrator can continue from
     /// there with another call.
+    #[inline]
     pub fn integrate<F>(
         &mut self,
         f: &mut F,
@@ -1755,47 +1765,50 @@ mod tests {
     fn dopri5_accepts_exactly_the_steps_with_error_norm_at_most_one() {
         // For a single step of size H (h_initial = H over [0, H]) the step is
         // accepted iff the documented RMS norm of the embedded estimate,
-        // scaled by atol + rtol·max(|x|, |x_new|), is ≤ 1.
+        // scaled by atol + rtol·max(|x|, |x_new|), is <= 1.
         let p = oscillator();
         let mut f = |t, x: &[f64; 2], d: &mut [f64; 2]| (p.rhs)(t, x, d);
-        let (rtol, atol) = (1e-8, 1e-10);
-        let (mut n_acc, mut n_rej) = (0, 0);
-        // Fine sampling (norm grows ~ H^5, i.e. by ~9 % per sample) so that
-        // the accept/reject boundary is resolved closely.
-        for k in 0..400 {
-            let big_h = 1e-3 * 10f64.powf(k as f64 / 130.0);
-            let x0 = [0.6, -1.2];
-            let mut x1 = x0;
-            let e = dopri5_fixed_step(&mut f, 0.0, &mut x1, big_h);
-            let norm = ((0..2)
-                .map(|i| (e[i] / (atol + rtol * x0[i].abs().max(x1[i].abs()))).powi(2))
-                .sum::<f64>()
-                / 2.0)
-                .sqrt();
-            if (norm - 1.0).abs() < 1e-6 {
-                continue;
+        // x0[1] = 0 makes the scale of that component depend on x_new only.
+        let x0 = [1.0, 0.0];
+        for (rtol, atol) in [(1e-8, 1e-10), (1e-3, 1e-6)] {
+            let (mut n_acc, mut n_rej) = (0, 0);
+            // Fine sampling (norm grows ~ H^5, i.e. by ~9 % per sample) so
+            // that the accept/reject boundary is resolved closely.
+            for k in 0..520 {
+                let big_h = 1e-3 * 10f64.powf(k as f64 / 130.0);
+                let mut x1 = x0;
+                let e = dopri5_fixed_step(&mut f, 0.0, &mut x1, big_h);
+                let norm = ((0..2)
+                    .map(|i| (e[i] / (atol + rtol * x0[i].abs().max(x1[i].abs()))).powi(2))
+                    .sum::<f64>()
+                    / 2.0)
+                    .sqrt();
+                if (norm - 1.0).abs() < 1e-6 {
+                    continue;
+                }
+                let mut dp = Dopri5::<2>::new(Dopri5Options {
+                    rtol,
+                    atol,
+                    h_initial: Some(big_h),
+                    ..Default::default()
+                });
+                let mut x = x0;
+                let s = dp.integrate(&mut f, 0.0, big_h, &mut x).unwrap();
+                if norm <= 1.0 {
+                    assert_eq!((s.accepted, s.rejected), (1, 0), "H = {big_h}, norm {norm}");
+                    assert_eq!(x, x1);
+                    n_acc += 1;
+                } else {
+                    assert!(s.rejected >= 1, "H = {big_h}, norm {norm}: {s:?}");
+                    n_rej += 1;
+                }
             }
-            let mut dp = Dopri5::<2>::new(Dopri5Options {
-                rtol,
-                atol,
-                h_initial: Some(big_h),
-                ..Default::default()
-            });
-            let mut x = x0;
-            let s = dp.integrate(&mut f, 0.0, big_h, &mut x).unwrap();
-            if norm <= 1.0 {
-                assert_eq!((s.accepted, s.rejected), (1, 0), "H = {big_h}, norm {norm}");
-                assert_eq!(x, x1);
-                n_acc += 1;
-            } else {
-                assert!(s.rejected >= 1, "H = {big_h}, norm {norm}: {s:?}");
-                n_rej += 1;
-            }
+            println!("rtol {rtol:e}: {n_acc} single steps accepted, {n_rej} rejected");
+            assert!(
+                n_acc > 50 && n_rej > 50,
+                "{n_acc} accepted, {n_rej} rejected"
+            );
         }
-        assert!(
-            n_acc > 50 && n_rej > 50,
-            "{n_acc} accepted, {n_rej} rejected"
-        );
     }
 
     #[test]
