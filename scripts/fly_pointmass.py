@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Fly the PointMass FMU with fmpy as the master: a trimmed cruise, a climb of
+1000 m and a 90 degree turn, commanded by simple master-side controllers
+(altitude -> flight path angle -> angle of attack, airspeed -> thrust,
+heading -> bank). Targets are smooth in time. Writes a CSV and a PNG plot of
+altitude, airspeed, flight path angle and heading.
+"""
+
+import argparse
+import csv
+import math
+import os
+import shutil
+import sys
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+G = 9.81
+
+
+def smooth_step(t, t0, t1):
+    """C^1 ramp from 0 at t0 to 1 at t1 (smoothstep 3s^2 - 2s^3)."""
+    s = min(max((t - t0) / (t1 - t0), 0.0), 1.0)
+    return s * s * (3.0 - 2.0 * s)
+
+
+def smooth_step_rate(t, t0, t1):
+    s = (t - t0) / (t1 - t0)
+    if s <= 0.0 or s >= 1.0:
+        return 0.0
+    return 6.0 * s * (1.0 - s) / (t1 - t0)
+
+
+def sat(x, limit):
+    """Smooth saturation limit*tanh(x/limit)."""
+    return limit * math.tanh(x / limit)
+
+
+def fly(fmu_path, stop_time=600.0, dt=0.01, climb=1000.0, turn_deg=90.0):
+    md = read_model_description(fmu_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipdir = extract(fmu_path)
+    try:
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName="pointmass")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        names = ["altitude", "trueAirspeed", "flightPathAngle", "heading", "bankAngle", "alpha",
+                 "mass", "calibratedAirspeed", "trimAlpha", "trimThrust", "liftCoefficient"]
+        refs = [vr[n] for n in names]
+        y = dict(zip(names, fmu.getReal(refs)))
+        alpha_trim, thrust_trim = y["trimAlpha"], y["trimThrust"]
+        h0, v0, cl_trim = y["altitude"], y["trueAirspeed"], y["liftCoefficient"]
+        cl_alpha = fmu.getReal([vr["CLalpha"]])[0]
+        inputs = [vr["thrust[1]"], vr["alphaCommand"], vr["bankAngleCommand"]]
+
+        t_climb = (60.0, 260.0)
+        t_turn = (320.0, 420.0)
+        int_v = 0.0
+        int_g = 0.0
+        rows = []
+        n = int(round(stop_time / dt))
+        for k in range(n + 1):
+            t = k * dt
+            h_ref = h0 + climb * smooth_step(t, *t_climb)
+            hdot_ref = climb * smooth_step_rate(t, *t_climb)
+            chi_ref = math.radians(turn_deg) * smooth_step(t, *t_turn)
+            v_ref = v0
+            h, v, gamma, chi, mu, alpha, m = (y[n_] for n_ in names[:7])
+            rows.append((t, h, h_ref, v, v_ref, math.degrees(gamma), math.degrees(chi),
+                         math.degrees(chi_ref), math.degrees(mu), math.degrees(alpha), y["calibratedAirspeed"]))
+            if k == n:
+                break
+            # altitude -> flight path angle command (with the target's rate as feed-forward)
+            gamma_cmd = sat((hdot_ref + 0.05 * (h_ref - h)) / v, math.radians(6.0))
+            # flight path angle -> angle of attack, with bank compensation 1/cos(mu) of the trim lift
+            e_g = gamma_cmd - gamma
+            int_g += e_g * dt
+            alpha_cmd = (alpha_trim + (1.0 / math.cos(mu) - 1.0) * cl_trim / cl_alpha
+                         + 1.5 * e_g + 0.3 * int_g)
+            # airspeed -> thrust, with the weight component along the path as feed-forward
+            e_v = v_ref - v
+            int_v += e_v * dt
+            thrust = thrust_trim + m * G * math.sin(gamma) + m * (0.2 * e_v + 0.01 * int_v)
+            # heading -> bank
+            bank_cmd = sat(0.1 * (chi_ref - chi) * v / G, math.radians(25.0))
+            fmu.setReal(inputs, [thrust, alpha_cmd, bank_cmd])
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
+            y = dict(zip(names, fmu.getReal(refs)))
+        fmu.terminate()
+        fmu.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+    return rows
+
+
+HEADER = ["time_s", "altitude_m", "altitude_target_m", "true_airspeed_mps", "airspeed_target_mps",
+          "flight_path_angle_deg", "heading_deg", "heading_target_deg", "bank_deg", "alpha_deg",
+          "calibrated_airspeed_mps"]
+
+
+def plot(rows, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    a = np.array(rows)
+    fig, ax = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    ax[0].plot(a[:, 0], a[:, 2], "k--", lw=1, label="target")
+    ax[0].plot(a[:, 0], a[:, 1], lw=1.5, label="PointMass")
+    ax[0].set_ylabel("altitude [m]")
+    ax[1].plot(a[:, 0], a[:, 4], "k--", lw=1, label="target")
+    ax[1].plot(a[:, 0], a[:, 3], lw=1.5, label="true airspeed")
+    ax[1].plot(a[:, 0], a[:, 10], lw=1, label="calibrated airspeed")
+    ax[1].set_ylabel("airspeed [m/s]")
+    ax[2].plot(a[:, 0], a[:, 5], lw=1.5, label="flight path angle")
+    ax[2].plot(a[:, 0], a[:, 9], lw=1, label="angle of attack")
+    ax[2].set_ylabel("angle [deg]")
+    ax[3].plot(a[:, 0], a[:, 7], "k--", lw=1, label="target")
+    ax[3].plot(a[:, 0], a[:, 6], lw=1.5, label="heading")
+    ax[3].plot(a[:, 0], a[:, 8], lw=1, label="bank")
+    ax[3].set_ylabel("heading, bank [deg]")
+    ax[3].set_xlabel("time [s]")
+    for x in ax:
+        x.grid(True, alpha=0.3)
+        x.legend(loc="best", fontsize=8)
+    fig.suptitle("PointMass FMU flown by fmpy: cruise, 1000 m climb, 90 deg turn (0.01 s steps)")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--fmu", default=os.path.join("target", "fmu", "PointMass.fmu"))
+    p.add_argument("--out", default="out")
+    p.add_argument("--stop-time", type=float, default=600.0)
+    args = p.parse_args()
+    if not os.path.isfile(args.fmu):
+        sys.exit(f"{args.fmu} not found: build it first (cargo run -p fmu-export -- build --all)")
+    rows = fly(args.fmu, stop_time=args.stop_time)
+    os.makedirs(args.out, exist_ok=True)
+    csv_path = os.path.join(args.out, "pointmass_flight.csv")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(HEADER)
+        w.writerows(rows)
+    png_path = os.path.join(args.out, "pointmass_flight.png")
+    plot(rows, png_path)
+    last = rows[-1]
+    print(f"wrote {csv_path} and {png_path}: final altitude {last[1]:.1f} m (target {last[2]:.1f}), "
+          f"airspeed {last[3]:.2f} m/s, heading {last[6]:.2f} deg (target {last[7]:.1f})")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Everything a fresh machine needs, installed idempotently:
+#  - Debian packages: gcc and binutils (the C test masters, objdump), python3-venv
+#  - .venv with the pinned Python packages (fmpy, numpy, matplotlib, pytest, ziglang)
+#  - cargo-zigbuild (links the FMU binaries against the glibc 2.17 floor, using ziglang's zig)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+need_apt=()
+command -v gcc >/dev/null 2>&1 || need_apt+=(gcc libc6-dev)
+command -v objdump >/dev/null 2>&1 || need_apt+=(binutils)
+python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need_apt+=(python3-venv)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  echo "setup: installing Debian packages: ${need_apt[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${need_apt[@]}"
+fi
+
+if [ ! -x .venv/bin/python ]; then
+  echo "setup: creating .venv"
+  python3 -m venv .venv
+fi
+if ! .venv/bin/python -m pip install -q --disable-pip-version-check -r scripts/requirements.txt; then
+  echo "setup: pip install failed" >&2
+  exit 1
+fi
+
+if ! cargo zigbuild --version >/dev/null 2>&1; then
+  echo "setup: installing cargo-zigbuild"
+  cargo install --locked cargo-zigbuild --version 0.24.1
+fi
+echo "setup: ok ($(.venv/bin/python -c 'import fmpy; print("fmpy", fmpy.__version__)'), $(cargo zigbuild --version 2>/dev/null | head -1))"

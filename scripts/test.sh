@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The whole test suite: set up, lint, Rust unit and integration tests, build
+# and check every FMU, then the end-to-end tests through fmpy (pytest).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+source scripts/env.sh
+
+echo "== cargo fmt / clippy"
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets -q -- -D warnings
+
+echo "== cargo test"
+cargo test --workspace -q 2>&1 | tee target/cargo-test.log | grep -vE '^\s*$' | tail -n 40
+grep -q "test result: FAILED" target/cargo-test.log && { echo "cargo test failed"; exit 1; }
+
+echo "== fmu-export build --all"
+cargo build --release -q -p fmu-export
+FMU_EXPORT=target/release/fmu-export
+$FMU_EXPORT build --all --out "$FMU_DIR"
+
+echo "== fmu-export check / fmpy validate"
+for f in "$FMU_DIR"/*.fmu; do
+  $FMU_EXPORT check "$f"
+  fmpy validate "$f"
+done
+
+echo "== pytest"
+python -m pytest tests -q
