@@ -205,6 +205,14 @@ pub struct Runtime<M> {
     pub last_successful_time: f64,
     /// Completed steps since initialization.
     pub steps: u64,
+    /// Time and step count at the last change of the communication step
+    /// size: while the master keeps `h`, the time is `base_time + n·h`
+    /// (never an accumulated sum).
+    pub base_time: f64,
+    /// Step count at `base_time`.
+    pub base_steps: u64,
+    /// The communication step size since `base_time` (0 before the first step).
+    pub step_size: f64,
     /// Values were set since the model last computed its outputs.
     pub dirty: bool,
 }
@@ -295,6 +303,9 @@ impl<M: Model> Instance<M> {
                 tolerance: None,
                 last_successful_time: start,
                 steps: 0,
+                base_time: start,
+                base_steps: 0,
+                step_size: 0.0,
                 dirty: true,
             },
             callbacks,
@@ -490,6 +501,9 @@ impl<M: Model> Instance<M> {
         self.rt.time = self.rt.start_time;
         self.rt.last_successful_time = self.rt.start_time;
         self.rt.steps = 0;
+        self.rt.base_time = self.rt.start_time;
+        self.rt.base_steps = 0;
+        self.rt.step_size = 0.0;
         self.log(Status::Ok, "logEvents", "exited initialization mode");
         Ok(Status::Ok)
     }
@@ -515,6 +529,9 @@ impl<M: Model> Instance<M> {
             tolerance: None,
             last_successful_time: start,
             steps: 0,
+            base_time: start,
+            base_steps: 0,
+            step_size: 0.0,
             dirty: true,
         };
         self.last_step_status = Status::Ok;
@@ -774,9 +791,14 @@ impl<M: Model> Instance<M> {
         let before = self.rt.model.clone();
         match self.rt.model.do_step(t, h) {
             Ok(()) => {
-                self.rt.time = t + h;
-                self.rt.last_successful_time = self.rt.time;
+                if h != self.rt.step_size {
+                    self.rt.base_time = now;
+                    self.rt.base_steps = self.rt.steps;
+                    self.rt.step_size = h;
+                }
                 self.rt.steps += 1;
+                self.rt.time = self.rt.base_time + (self.rt.steps - self.rt.base_steps) as f64 * h;
+                self.rt.last_successful_time = self.rt.time;
                 self.last_step_status = Status::Ok;
                 Ok(Status::Ok)
             }

@@ -11,6 +11,7 @@
 //!
 //! payload:   u16 mode, u8 dirty, f64 time, f64 startTime, opt-f64 stopTime,
 //!            opt-f64 tolerance, f64 lastSuccessfulTime, u64 steps,
+//!            f64 baseTime, u64 baseSteps, f64 stepSize,
 //!            u32 n, n × (str name, u8 type tag, value)      declared variables
 //!            u32 k, k × (str name, u8 tag, u32 count, values) internal state
 //! ```
@@ -262,6 +263,9 @@ pub fn serialize<M: Model>(decl: &Declaration<M>, rt: &mut Runtime<M>) -> Vec<u8
     p.opt_f64(rt.tolerance);
     p.f64(rt.last_successful_time);
     p.u64(rt.steps);
+    p.f64(rt.base_time);
+    p.u64(rt.base_steps);
+    p.f64(rt.step_size);
     p.u32(decl.vars.len() as u32);
     for v in &decl.vars {
         p.str(&v.name);
@@ -370,6 +374,15 @@ pub fn deserialize<M: Model>(
     rt.tolerance = r.opt_finite("tolerance")?;
     rt.last_successful_time = r.finite("lastSuccessfulTime")?;
     rt.steps = r.u64("step count")?;
+    rt.base_time = r.finite("step base time")?;
+    rt.base_steps = r.u64("step base count")?;
+    rt.step_size = r.finite("step size")?;
+    if rt.base_steps > rt.steps || rt.step_size < 0.0 {
+        return Err(format!(
+            "step base {} after step {} or negative step size {}",
+            rt.base_steps, rt.steps, rt.step_size
+        ));
+    }
     let n = r.u32("variable count")? as usize;
     if n != decl.vars.len() {
         return Err(format!("{n} variables, the model has {}", decl.vars.len()));

@@ -43,6 +43,11 @@ pub struct PointMass {
     ac: Aircraft,
     init: Initial0,
     u: Inputs,
+    /// The inputs held over the last step (zero-order hold). The outputs that
+    /// involve forces (acceleration, totalForce, loadFactor) are evaluated
+    /// with these, so setting an input changes no output before the next
+    /// step: there is no direct feedthrough, as the ModelStructure declares.
+    u_held: Inputs,
     x: [f64; N],
     y: Outputs,
     fuel_burned: f64,
@@ -74,6 +79,7 @@ impl Default for PointMass {
             ac: Aircraft::default(),
             init,
             u: Inputs::default(),
+            u_held: Inputs::default(),
             x: [0.0; N],
             y: Outputs::default(),
             fuel_burned: 0.0,
@@ -114,7 +120,7 @@ impl PointMass {
     }
 
     fn refresh_outputs(&mut self) {
-        self.y = physics::outputs(&self.ac, &self.atmosphere(), &self.u, &self.x);
+        self.y = physics::outputs(&self.ac, &self.atmosphere(), &self.u_held, &self.x);
         self.fuel_burned = self.init.mass - self.x[ix::MASS];
     }
 
@@ -511,6 +517,8 @@ impl Model for PointMass {
         self.trim_thrust = thrust;
         self.set_initial_state();
         self.dopri_h = 0.0;
+        // In initialization mode the outputs follow the inputs set so far.
+        self.u_held = self.u;
         self.refresh_outputs();
         Ok(())
     }
@@ -547,6 +555,7 @@ impl Model for PointMass {
             )));
         }
         self.x = x;
+        self.u_held = self.u;
         self.refresh_outputs();
         Ok(())
     }
@@ -554,6 +563,11 @@ impl Model for PointMass {
     fn visit_state(&mut self, v: &mut dyn StateVisitor) {
         v.reals("x", &mut self.x);
         v.reals("dopriStep", std::slice::from_mut(&mut self.dopri_h));
+        let h = &mut self.u_held;
+        v.reals("heldThrust", &mut h.thrust);
+        let mut commands = [h.fuel_flow, h.alpha_command, h.bank_command];
+        v.reals("heldCommands", &mut commands);
+        [h.fuel_flow, h.alpha_command, h.bank_command] = commands;
     }
 }
 
