@@ -55,6 +55,9 @@ impl<M: Model> Declaration<M> {
             }
             table[vr] = Some(i);
         }
+        for v in &mut d.vars {
+            v.settable_in = crate::instance::settable_modes(v);
+        }
         let description = build_description(&info, &mut d);
         Declaration {
             info,

@@ -186,6 +186,30 @@ impl Func {
     }
 }
 
+/// The states in which variable `v` may be set (FMI 2.0 §4.2.4, footnotes of
+/// the co-simulation table): in `instantiated` variables with initial exact or
+/// approx (and inputs, which masters set there too), in `initializationMode`
+/// those with initial exact and inputs, in `stepComplete` inputs and tunable
+/// parameters; constants never.
+pub fn settable_modes<M>(v: &VarDecl<M>) -> u16 {
+    if v.variability == Variability::Constant {
+        return 0;
+    }
+    let initial = v.effective_initial();
+    let input = v.causality == Causality::Input;
+    let mut m = 0;
+    if input || matches!(initial, Some(Initial::Exact) | Some(Initial::Approx)) {
+        m |= INST;
+    }
+    if input || initial == Some(Initial::Exact) {
+        m |= INIT;
+    }
+    if input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable) {
+        m |= DONE;
+    }
+    m
+}
+
 /// The part of an instance that an FMU state captures.
 #[derive(Clone)]
 pub struct Runtime<M> {
@@ -427,7 +451,16 @@ impl<M: Model> Instance<M> {
         }
         self.logging_on = on;
         if idx.is_empty() {
-            self.categories_on = [on; LOG_CATEGORIES.len()];
+            // "All categories": switches the debug categories. Warnings and
+            // errors stay on, because many masters call
+            // fmi2SetDebugLogging(c, fmi2False, 0, NULL) right after
+            // instantiation and would otherwise never see why a call failed;
+            // they can still be switched off by naming them.
+            for (i, (name, _)) in LOG_CATEGORIES.iter().enumerate() {
+                if on || !name.starts_with("logStatus") {
+                    self.categories_on[i] = on;
+                }
+            }
         } else {
             for i in idx {
                 self.categories_on[i] = on;
@@ -569,22 +602,7 @@ impl<M: Model> Instance<M> {
         if v.variability == Variability::Constant {
             return Some(format!("'{}' is a constant", v.name));
         }
-        let initial = v.effective_initial();
-        let ok = match mode {
-            Mode::Instantiated => {
-                matches!(initial, Some(Initial::Exact) | Some(Initial::Approx))
-                    || v.causality == Causality::Input
-            }
-            Mode::InitializationMode => {
-                initial == Some(Initial::Exact) || v.causality == Causality::Input
-            }
-            Mode::StepComplete => {
-                v.causality == Causality::Input
-                    || (v.causality == Causality::Parameter
-                        && v.variability == Variability::Tunable)
-            }
-            _ => false,
-        };
+        let ok = v.settable_in & (mode as u16) != 0;
         if ok {
             return None;
         }
@@ -658,7 +676,11 @@ impl<M: Model> Instance<M> {
         ty: BaseType,
         vrs: &[u32],
         check: impl Fn(&VarDecl<M>, usize) -> Option<String>,
-    ) -> Result<(), Fail> {
+    ) -> Result<bool, Fail> {
+        // Whether the values set can change what a Get returns now: not when
+        // only inputs are set between steps of a model without direct
+        // feedthrough (its outputs then depend on the state alone).
+        let mut stale = self.rt.mode != Mode::StepComplete || self.decl.info.direct_feedthrough;
         for (i, vr) in vrs.iter().enumerate() {
             let v = self.var(ty, *vr)?;
             if let Some(why) = self.set_refusal(v) {
@@ -667,8 +689,9 @@ impl<M: Model> Instance<M> {
             if let Some(why) = check(v, i) {
                 return reject(why);
             }
+            stale |= v.causality != Causality::Input;
         }
-        Ok(())
+        Ok(stale)
     }
 
     fn range_problem(v: &VarDecl<M>, x: f64) -> Option<String> {
@@ -684,7 +707,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        self.check_settable(BaseType::Real, vrs, |v, i| {
+        let stale = self.check_settable(BaseType::Real, vrs, |v, i| {
             let x = values[i];
             if !x.is_finite() {
                 return Some(format!(
@@ -699,12 +722,12 @@ impl<M: Model> Instance<M> {
                 *f(&mut self.rt.model) = *x;
             }
         }
-        self.rt.dirty = true;
+        self.rt.dirty |= stale;
         Ok(Status::Ok)
     }
 
     pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        self.check_settable(BaseType::Integer, vrs, |v, i| {
+        let stale = self.check_settable(BaseType::Integer, vrs, |v, i| {
             let x = values[i];
             if let Access::Enumeration(_, ty) = v.access {
                 let items = &self.decl.enumerations[ty].items;
@@ -730,12 +753,12 @@ impl<M: Model> Instance<M> {
                 _ => {}
             }
         }
-        self.rt.dirty = true;
+        self.rt.dirty |= stale;
         Ok(Status::Ok)
     }
 
     pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        self.check_settable(BaseType::Boolean, vrs, |_, _| None)?;
+        let stale = self.check_settable(BaseType::Boolean, vrs, |_, _| None)?;
         for (vr, x) in vrs.iter().zip(values) {
             if let Some(Access::Boolean(f)) =
                 self.decl.lookup(BaseType::Boolean, *vr).map(|v| v.access)
@@ -743,12 +766,12 @@ impl<M: Model> Instance<M> {
                 *f(&mut self.rt.model) = *x != 0;
             }
         }
-        self.rt.dirty = true;
+        self.rt.dirty |= stale;
         Ok(Status::Ok)
     }
 
     pub(crate) fn set_string(&mut self, vrs: &[u32], values: &[Option<String>]) -> CallResult {
-        self.check_settable(BaseType::String, vrs, |v, i| {
+        let stale = self.check_settable(BaseType::String, vrs, |v, i| {
             values[i]
                 .is_none()
                 .then(|| format!("value for '{}' is NULL or not valid UTF-8", v.name))
@@ -760,7 +783,7 @@ impl<M: Model> Instance<M> {
                 *f(&mut self.rt.model) = s.clone();
             }
         }
-        self.rt.dirty = true;
+        self.rt.dirty |= stale;
         Ok(Status::Ok)
     }
 
@@ -787,7 +810,8 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        self.refresh()?;
+        // No refresh first: the step reads the inputs as they are and
+        // recomputes the outputs, which leaves nothing stale.
         let before = self.rt.model.clone();
         match self.rt.model.do_step(t, h) {
             Ok(()) => {
@@ -799,6 +823,7 @@ impl<M: Model> Instance<M> {
                 self.rt.steps += 1;
                 self.rt.time = self.rt.base_time + (self.rt.steps - self.rt.base_steps) as f64 * h;
                 self.rt.last_successful_time = self.rt.time;
+                self.rt.dirty = false;
                 self.last_step_status = Status::Ok;
                 Ok(Status::Ok)
             }

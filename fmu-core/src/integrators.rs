@@ -107,12 +107,16 @@ fn substep_count(t0: f64, t1: f64, max_step: f64) -> usize {
     if span == 0.0 {
         return 0;
     }
+    // Round-off allowance: relative to the step, and to |t| because
+    // `(t + h) - t` carries an error of a few ulps of t (at t = 256 s a
+    // 0.01 s step is already off by more than 1e-12 relative).
+    let slack = 1e-12 * max_step + 8.0 * f64::EPSILON * t0.abs().max(t1.abs());
     // Fast path (the usual FMU case, communication step <= max_step) without
     // a division; same criterion as below.
-    if span * (1.0 - 1e-12) <= max_step {
+    if span <= max_step + slack {
         return 1;
     }
-    let r = (span / max_step * (1.0 - 1e-12)).ceil();
+    let r = ((span - slack) / max_step).ceil();
     if r.is_finite() && r >= 1.0 {
         // `as` saturates for absurdly large ratios.
         r as usize
@@ -892,6 +896,25 @@ where
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn one_substep_per_step_late_in_a_long_run() {
+        // Communication points t0 + n·h as a master computes them: the span
+        // (t1 − t0) carries round-off of a few ulps of t, which must not split
+        // the step in two (seen at t ≥ 256 s with h = max_step = 0.01).
+        for n in [0u64, 1, 25_600, 25_601, 100_000, 999_999, 10_000_000] {
+            let t0 = n as f64 * 0.01;
+            let t1 = (n + 1) as f64 * 0.01;
+            assert_eq!(
+                substep_count(t0, t1, 0.01),
+                1,
+                "n = {n}, span = {:e}",
+                t1 - t0
+            );
+            assert_eq!(substep_count(t0, t0 + 0.02, 0.01), 2, "n = {n}");
+            assert_eq!(substep_count(t0, t0 + 0.0101, 0.01), 2, "n = {n}");
+        }
+    }
     use super::*;
 
     // ----- test problems with exact solutions -------------------------------

@@ -127,6 +127,9 @@ pub struct VarDecl<M> {
     pub max: Option<f64>,
     /// `nominal`.
     pub nominal: Option<f64>,
+    /// The state-machine states (bits of `instance::Mode`) in which the
+    /// variable may be set; derived by [`crate::Declaration::new`].
+    pub settable_in: u16,
 }
 
 impl<M> VarDecl<M> {
@@ -208,6 +211,7 @@ impl<M> Declarer<M> {
             min: None,
             max: None,
             nominal: None,
+            settable_in: 0,
         });
         let last = self.vars.len() - 1;
         VarBuilder {

@@ -140,7 +140,7 @@ impl PointMass {
             ("relativeTolerance", self.relative_tolerance),
         ];
         for (name, v) in positive {
-            if !(v > 0.0) {
+            if v.is_nan() || v <= 0.0 {
                 return Err(format!("parameter {name} = {v} must be > 0"));
             }
         }
@@ -536,13 +536,13 @@ impl Model for PointMass {
             self.step_rk4(t, h, &mut x)
         };
         r.map_err(|e| StepError::Discard(format!("integration failed: {e}")))?;
-        if !(x[ix::V] > 0.0) {
+        if x[ix::V].is_nan() || x[ix::V] <= 0.0 {
             return Err(StepError::Discard(format!(
                 "true airspeed would become {} m/s; the point-mass equations need V > 0",
                 x[ix::V]
             )));
         }
-        if !(x[ix::MASS] > 0.0) {
+        if x[ix::MASS].is_nan() || x[ix::MASS] <= 0.0 {
             return Err(StepError::Discard(format!(
                 "mass would become {} kg",
                 x[ix::MASS]

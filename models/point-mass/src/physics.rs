@@ -4,7 +4,7 @@
 //! lags on angle of attack and bank. Smooth everywhere: no branch on a
 //! continuous quantity.
 
-use environment::{air_data, Atmosphere, SmoothIsa};
+use environment::{air_data, AirState, Atmosphere, SmoothIsa};
 
 /// Aircraft and environment parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -150,6 +150,18 @@ pub fn forces(ac: &Aircraft, u: &Inputs, x: &[f64; N], rho: f64) -> Forces {
 /// The right-hand side ẋ = f(x, u) (eqs. 1–6 with thrust, side force and lags).
 #[inline]
 pub fn derivatives(ac: &Aircraft, atm: &SmoothIsa, u: &Inputs, x: &[f64; N], dx: &mut [f64; N]) {
+    evaluate(ac, atm, u, x, dx);
+}
+
+/// ẋ together with the air state and forces it was computed from.
+#[inline]
+fn evaluate(
+    ac: &Aircraft,
+    atm: &SmoothIsa,
+    u: &Inputs,
+    x: &[f64; N],
+    dx: &mut [f64; N],
+) -> (AirState, Forces) {
     let v = x[ix::V];
     let gamma = x[ix::GAMMA];
     let chi = x[ix::CHI];
@@ -173,6 +185,7 @@ pub fn derivatives(ac: &Aircraft, atm: &SmoothIsa, u: &Inputs, x: &[f64; N], dx:
     dx[ix::MASS] = -u.fuel_flow;
     dx[ix::ALPHA] = (u.alpha_command - x[ix::ALPHA]) / ac.tau_alpha;
     dx[ix::BANK] = (u.bank_command - mu) / ac.tau_bank;
+    (air, f)
 }
 
 /// Everything the FMU outputs, computed from the state and inputs.
@@ -233,12 +246,10 @@ pub struct Outputs {
 /// Output equations.
 pub fn outputs(ac: &Aircraft, atm: &SmoothIsa, u: &Inputs, x: &[f64; N]) -> Outputs {
     let mut dx = [0.0; N];
-    derivatives(ac, atm, u, x, &mut dx);
+    let (air, f) = evaluate(ac, atm, u, x, &mut dx);
     let v = x[ix::V];
     let (sg, cg) = x[ix::GAMMA].sin_cos();
     let (sc, cc) = x[ix::CHI].sin_cos();
-    let air = atm.at_geometric(x[ix::H]);
-    let f = forces(ac, u, x, air.density);
     let m = x[ix::MASS];
     let mach = air_data::mach(v, air.speed_of_sound);
     let (vd, gd, cd) = (dx[ix::V], dx[ix::GAMMA], dx[ix::CHI]);

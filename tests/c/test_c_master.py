@@ -1,0 +1,153 @@
+"""Native C masters against the exported PointMass FMU.
+
+The C programs in this folder include the FMI 2.0 standard headers that fmpy
+ships (``fmpy/c-code``; never copied into this repository), are compiled with
+``gcc -std=c99 -Wall -Wextra -Werror`` into a temporary folder and run against
+``binaries/linux64/PointMass.so`` extracted from ``$FMU_DIR/PointMass.fmu``
+(default ``<repo>/target/fmu``). A missing FMU, compiler or header is a
+failure, not a skip.
+
+- ``tiny_master.c``: resolves every fmi2 function with dlsym into the header's
+  ``fmi2xxxTYPE`` pointers and checks a flight, FMU state get/set and
+  serialization round trips, refused calls, the NULL logger, ...
+- ``dlopen_cycles.c``: 2000 dlopen/instantiate/step/free/dlclose cycles, some
+  with a second thread (also one that exits after dlclose).
+- ``threads.c``: 4 instances on 4 threads, bit-identical to one alone.
+- ``scripts/bench/pointmass_bench.c``: only built and run briefly here (a
+  smoke test, no timing is asserted; ``scripts/bench/run.sh`` benchmarks).
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+FMU_DIR = Path(os.environ.get("FMU_DIR", REPO / "target" / "fmu"))
+CFLAGS = ["-std=c99", "-Wall", "-Wextra", "-Werror"]
+TIMEOUT = 600
+
+
+def _fmpy_c_code() -> Path:
+    import fmpy
+
+    return Path(fmpy.__file__).resolve().parent / "c-code"
+
+
+@pytest.fixture(scope="module")
+def fmu(tmp_path_factory) -> Path:
+    """The extracted FMU folder."""
+    path = FMU_DIR / "PointMass.fmu"
+    if not path.is_file():
+        pytest.fail(
+            f"{path} not found: build the FMU first (cargo run -p fmu-export -- build point-mass), "
+            "or set FMU_DIR to the folder holding it"
+        )
+    out = tmp_path_factory.mktemp("PointMass_fmu")
+    with zipfile.ZipFile(path) as z:
+        z.extractall(out)
+    so = out / "binaries" / "linux64" / "PointMass.so"
+    assert so.is_file(), f"{path} has no binaries/linux64/PointMass.so"
+    assert (out / "modelDescription.xml").is_file(), f"{path} has no modelDescription.xml"
+    return out
+
+
+@pytest.fixture(scope="module")
+def build(tmp_path_factory):
+    """compile(source, *extra_flags) -> path of the executable (cached)."""
+    gcc = shutil.which(os.environ.get("CC", "gcc"))
+    if gcc is None:
+        pytest.fail("gcc not found: the native master tests need a C compiler")
+    cdir = _fmpy_c_code()
+    if not (cdir / "fmi2Functions.h").is_file():
+        pytest.fail(f"fmi2Functions.h not found in {cdir}")
+    out = tmp_path_factory.mktemp("c_masters")
+    built: dict[tuple, Path] = {}
+
+    def compile(source: Path, *extra: str) -> Path:
+        key = (source, extra)
+        if key not in built:
+            exe = out / f"{source.stem}{len(built)}"
+            cmd = [gcc, *CFLAGS, *extra, f"-I{cdir}", f"-I{HERE}", str(source),
+                   "-o", str(exe), "-ldl", "-lm", "-pthread"]
+            r = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT)
+            assert r.returncode == 0, f"{' '.join(cmd)}\n{r.stdout}{r.stderr}"
+            built[key] = exe
+        return built[key]
+
+    return compile
+
+
+def _run(cmd: list) -> subprocess.CompletedProcess:
+    r = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=TIMEOUT)
+    print(r.stdout)
+    print(r.stderr)
+    return r
+
+
+def _so(fmu: Path) -> Path:
+    return fmu / "binaries" / "linux64" / "PointMass.so"
+
+
+def _assert_passed(r: subprocess.CompletedProcess) -> None:
+    failed = [line for line in r.stdout.splitlines() if line.startswith("FAIL")]
+    assert r.returncode == 0 and not failed, (
+        f"exit code {r.returncode}; failed checks:\n" + "\n".join(failed)
+        + f"\n--- stdout ---\n{r.stdout}\n--- stderr ---\n{r.stderr}"
+    )
+
+
+def test_tiny_master(build, fmu):
+    exe = build(HERE / "tiny_master.c")
+    r = _run([exe, _so(fmu), fmu / "modelDescription.xml"])
+    _assert_passed(r)
+    assert "PASS dlsym resolved all 44 fmi2 functions" in r.stdout
+    assert " 0 failed" in r.stdout
+
+
+def test_tiny_master_with_the_libraries_own_xml(build, fmu):
+    """The GUID and value references from fmu_core_model_description_xml."""
+    r = _run([build(HERE / "tiny_master.c"), _so(fmu)])
+    _assert_passed(r)
+
+
+def test_dlopen_cycles(build, fmu):
+    r = _run([build(HERE / "dlopen_cycles.c"), _so(fmu), 2000])
+    _assert_passed(r)
+    assert "PASS 2000 dlopen" in r.stdout
+
+
+def test_four_threads_match_one_instance(build, fmu):
+    r = _run([build(HERE / "threads.c"), _so(fmu), 3000, 4])
+    _assert_passed(r)
+    assert r.stdout.count("bit-identical to the lone instance") == 8
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind not installed")
+def test_tiny_master_under_memcheck(build, fmu):
+    exe = build(HERE / "tiny_master.c", "-g")
+    r = _run(["valgrind", "-q", "--error-exitcode=99", "--leak-check=full",
+              "--errors-for-leak-kinds=definite", exe, _so(fmu), fmu / "modelDescription.xml"])
+    _assert_passed(r)
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind not installed")
+def test_threads_under_helgrind(build, fmu):
+    exe = build(HERE / "threads.c", "-g")
+    r = _run(["valgrind", "-q", "--tool=helgrind", "--error-exitcode=99", exe, _so(fmu), 200, 4])
+    _assert_passed(r)
+
+
+def test_benchmark_builds_and_runs(build, fmu):
+    """A smoke run of the benchmark program; no timing is asserted."""
+    exe = build(REPO / "scripts" / "bench" / "pointmass_bench.c", "-O2")
+    r = _run([exe, _so(fmu), "--xml", fmu / "modelDescription.xml",
+              "--iterations", 2000, "--repeats", 1, "--warmup", 100])
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "RESULT full_min_ns=" in r.stdout
