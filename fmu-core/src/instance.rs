@@ -450,20 +450,25 @@ impl<M: Model> Instance<M> {
             }
         }
         self.logging_on = on;
-        if idx.is_empty() {
-            // "All categories": switches the debug categories. Warnings and
-            // errors stay on, because many masters call
-            // fmi2SetDebugLogging(c, fmi2False, 0, NULL) right after
-            // instantiation and would otherwise never see why a call failed;
-            // they can still be switched off by naming them.
-            for (i, (name, _)) in LOG_CATEGORIES.iter().enumerate() {
-                if on || !name.starts_with("logStatus") {
+        // FMI 2.0 §2.1.5. The debug categories (logEvents, logCalls) follow
+        // the call: all of them when none is named, otherwise exactly the
+        // named ones ("only debug messages according to the categories
+        // argument shall be output"). The status categories (warnings,
+        // errors) stay on unless named with loggingOn = false: many masters
+        // call fmi2SetDebugLogging(c, fmi2False, 0, NULL) right after
+        // instantiation and would otherwise never learn why a call failed.
+        for (i, (name, _)) in LOG_CATEGORIES.iter().enumerate() {
+            let named = idx.contains(&i);
+            if name.starts_with("logStatus") {
+                if named {
                     self.categories_on[i] = on;
                 }
-            }
-        } else {
-            for i in idx {
+            } else if idx.is_empty() {
                 self.categories_on[i] = on;
+            } else if on {
+                self.categories_on[i] = named;
+            } else if named {
+                self.categories_on[i] = false;
             }
         }
         Ok(Status::Ok)

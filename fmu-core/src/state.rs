@@ -396,10 +396,35 @@ pub fn deserialize<M: Model>(
             ));
         }
         let tag = r.u8("type tag")?;
+        let in_range = |x: f64| -> Result<(), String> {
+            if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+                return Err(format!(
+                    "variable '{}' = {x} is outside its declared [min, max]",
+                    v.name
+                ));
+            }
+            Ok(())
+        };
         match (v.access, tag) {
-            (Access::Real(f), TAG_REAL) => *f(&mut rt.model) = r.finite(&v.name)?,
-            (Access::Integer(f), TAG_INTEGER) | (Access::Enumeration(f, _), TAG_INTEGER) => {
-                *f(&mut rt.model) = r.i32(&v.name)?
+            (Access::Real(f), TAG_REAL) => {
+                let x = r.finite(&v.name)?;
+                in_range(x)?;
+                *f(&mut rt.model) = x;
+            }
+            (Access::Integer(f), TAG_INTEGER) => {
+                let x = r.i32(&v.name)?;
+                in_range(f64::from(x))?;
+                *f(&mut rt.model) = x;
+            }
+            (Access::Enumeration(f, ty), TAG_INTEGER) => {
+                let x = r.i32(&v.name)?;
+                if !decl.enumerations[ty].items.iter().any(|it| it.value == x) {
+                    return Err(format!(
+                        "variable '{}' = {x} is not an item of its enumeration",
+                        v.name
+                    ));
+                }
+                *f(&mut rt.model) = x;
             }
             (Access::Boolean(f), TAG_BOOLEAN) => *f(&mut rt.model) = r.bool(&v.name)?,
             (Access::String(f), TAG_STRING) => *f(&mut rt.model) = r.str(&v.name)?.to_string(),
