@@ -293,6 +293,7 @@ pub(crate) enum Fail {
 }
 
 type CallResult = Result<Status, Fail>;
+type RealAccess<M> = fn(&mut M) -> &mut f64;
 
 fn reject<T>(msg: String) -> Result<T, Fail> {
     Err(Fail::Rejected(msg))
@@ -623,13 +624,47 @@ impl<M: Model> Instance<M> {
         ))
     }
 
+    fn table_mismatch<T>(ty: BaseType, vr: u32) -> Result<T, Fail> {
+        Err(Fail::Failed(format!(
+            "internal error: {} value reference {vr} maps to a variable of another type",
+            ty.name()
+        )))
+    }
+
+    fn real_var(&self, vr: u32) -> Result<(&VarDecl<M>, RealAccess<M>), Fail> {
+        let v = self.var(BaseType::Real, vr)?;
+        match v.access {
+            Access::Real(f) => Ok((v, f)),
+            _ => Self::table_mismatch(BaseType::Real, vr),
+        }
+    }
+
+    fn integer_var(&self, vr: u32) -> Result<fn(&mut M) -> &mut i32, Fail> {
+        match self.var(BaseType::Integer, vr)?.access {
+            Access::Integer(f) | Access::Enumeration(f, _) => Ok(f),
+            _ => Self::table_mismatch(BaseType::Integer, vr),
+        }
+    }
+
+    fn boolean_var(&self, vr: u32) -> Result<fn(&mut M) -> &mut bool, Fail> {
+        match self.var(BaseType::Boolean, vr)?.access {
+            Access::Boolean(f) => Ok(f),
+            _ => Self::table_mismatch(BaseType::Boolean, vr),
+        }
+    }
+
+    fn string_var(&self, vr: u32) -> Result<fn(&mut M) -> &mut String, Fail> {
+        match self.var(BaseType::String, vr)?.access {
+            Access::String(f) => Ok(f),
+            _ => Self::table_mismatch(BaseType::String, vr),
+        }
+    }
+
     pub(crate) fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
         self.refresh()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.var(BaseType::Real, *vr)?.access {
-                Access::Real(f) => *o = *f(&mut self.rt.model),
-                _ => unreachable!("lookup by base type"),
-            }
+            let (_, f) = self.real_var(*vr)?;
+            *o = *f(&mut self.rt.model);
         }
         Ok(Status::Ok)
     }
@@ -637,10 +672,8 @@ impl<M: Model> Instance<M> {
     pub(crate) fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
         self.refresh()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.var(BaseType::Integer, *vr)?.access {
-                Access::Integer(f) | Access::Enumeration(f, _) => *o = *f(&mut self.rt.model),
-                _ => unreachable!("lookup by base type"),
-            }
+            let f = self.integer_var(*vr)?;
+            *o = *f(&mut self.rt.model);
         }
         Ok(Status::Ok)
     }
@@ -648,10 +681,8 @@ impl<M: Model> Instance<M> {
     pub(crate) fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
         self.refresh()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.var(BaseType::Boolean, *vr)?.access {
-                Access::Boolean(f) => *o = i32::from(*f(&mut self.rt.model)),
-                _ => unreachable!("lookup by base type"),
-            }
+            let f = self.boolean_var(*vr)?;
+            *o = i32::from(*f(&mut self.rt.model));
         }
         Ok(Status::Ok)
     }
@@ -660,12 +691,8 @@ impl<M: Model> Instance<M> {
         self.refresh()?;
         let mut buf = Vec::with_capacity(vrs.len());
         for vr in vrs {
-            match self.var(BaseType::String, *vr)?.access {
-                Access::String(f) => buf.push(
-                    CString::new(f(&mut self.rt.model).replace('\0', "")).unwrap_or_default(),
-                ),
-                _ => unreachable!("lookup by base type"),
-            }
+            let f = self.string_var(*vr)?;
+            buf.push(CString::new(f(&mut self.rt.model).replace('\0', "")).unwrap_or_default());
         }
         for (o, s) in out.iter_mut().zip(&buf) {
             *o = s.as_ptr();
@@ -979,7 +1006,7 @@ impl<M: Model> Instance<M> {
     ) -> CallResult {
         let mut known_access = Vec::with_capacity(knowns.len());
         for (vr, d) in knowns.iter().zip(dv) {
-            let v = self.var(BaseType::Real, *vr)?;
+            let (v, f) = self.real_var(*vr)?;
             let ok = v.causality == Causality::Input
                 || (self.rt.mode == Mode::InitializationMode
                     && v.causality == Causality::Parameter
@@ -990,14 +1017,11 @@ impl<M: Model> Instance<M> {
             if !d.is_finite() {
                 return reject(format!("seed {d} for '{}' is not finite", v.name));
             }
-            let Access::Real(f) = v.access else {
-                unreachable!("real lookup")
-            };
             known_access.push(f);
         }
         let mut unknown_access = Vec::with_capacity(unknowns.len());
         for vr in unknowns {
-            let v = self.var(BaseType::Real, *vr)?;
+            let (v, f) = self.real_var(*vr)?;
             if !matches!(
                 v.causality,
                 Causality::Output | Causality::CalculatedParameter | Causality::Local
@@ -1007,9 +1031,6 @@ impl<M: Model> Instance<M> {
                     v.name
                 ));
             }
-            let Access::Real(f) = v.access else {
-                unreachable!("real lookup")
-            };
             unknown_access.push(f);
         }
         self.refresh()?;
