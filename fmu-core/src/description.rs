@@ -110,6 +110,12 @@ fn build_description<M: Model>(info: &ModelInfo, d: &mut Declarer<M>) -> ModelDe
                 max: v.max,
                 nominal: v.nominal,
                 start: has_start.then(|| *f(&mut start)),
+                derivative: v.derivative_of.as_ref().and_then(|state| {
+                    d.vars
+                        .iter()
+                        .position(|w| &w.name == state)
+                        .map(|i| i as u32 + 1)
+                }),
                 ..Default::default()
             }),
             Access::Integer(f) => VariableKind::Integer(md::IntegerVariable {
@@ -242,7 +248,17 @@ fn build_description<M: Model>(info: &ModelInfo, d: &mut Declarer<M>) -> ModelDe
                 dependencies_kind: None,
             })
             .collect(),
-        derivatives: Vec::new(),
+        derivatives: description
+            .model_variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| matches!(&v.kind, VariableKind::Real(r) if r.derivative.is_some()))
+            .map(|(i, _)| Unknown {
+                index: i as u32 + 1,
+                dependencies: None,
+                dependencies_kind: None,
+            })
+            .collect(),
         initial_unknowns: md::validate::required_initial_unknowns(&description)
             .into_iter()
             .map(|index| Unknown {
@@ -282,6 +298,18 @@ pub fn declaration_problems<M: Model>(decl: &Declaration<M>) -> Vec<String> {
                 "variable '{}': display unit without a unit",
                 v.name
             ));
+        }
+        if let Some(state) = &v.derivative_of {
+            if !decl
+                .vars
+                .iter()
+                .any(|w| &w.name == state && matches!(w.access, Access::Real(_)))
+            {
+                out.push(format!(
+                    "variable '{}': derivative of '{}', which is not a Real variable",
+                    v.name, state
+                ));
+            }
         }
         if v.causality != Causality::Local && v.description.is_empty() {
             out.push(format!(

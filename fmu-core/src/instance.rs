@@ -1007,12 +1007,20 @@ impl<M: Model> Instance<M> {
         let mut known_access = Vec::with_capacity(knowns.len());
         for (vr, d) in knowns.iter().zip(dv) {
             let (v, f) = self.real_var(*vr)?;
+            let is_state = self
+                .decl
+                .vars
+                .iter()
+                .any(|w| w.derivative_of.as_deref() == Some(v.name.as_str()));
             let ok = v.causality == Causality::Input
+                || is_state
                 || (self.rt.mode == Mode::InitializationMode
-                    && v.causality == Causality::Parameter
                     && v.effective_initial() == Some(Initial::Exact));
             if !ok {
-                return reject(format!("'{}' (vr {vr}) is not a known (an input, or an exact parameter in initialization mode)", v.name));
+                return reject(format!(
+                    "'{}' (vr {vr}) is not a known (an input, a continuous state, or a variable with initial exact in initialization mode)",
+                    v.name
+                ));
             }
             if !d.is_finite() {
                 return reject(format!("seed {d} for '{}' is not finite", v.name));
@@ -1034,6 +1042,24 @@ impl<M: Model> Instance<M> {
             unknown_access.push(f);
         }
         self.refresh()?;
+        // Exact, when the model knows every partial derivative asked for.
+        let mut jacobian = Vec::with_capacity(unknowns.len() * knowns.len());
+        'pairs: for u in unknowns {
+            for k in knowns {
+                match self.rt.model.partial_derivative(*u, *k) {
+                    Some(j) => jacobian.push(j),
+                    None => break 'pairs,
+                }
+            }
+        }
+        if jacobian.len() == unknowns.len() * knowns.len() {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = (0..knowns.len())
+                    .map(|j| jacobian[i * knowns.len() + j] * dv[j])
+                    .sum();
+            }
+            return Ok(Status::Ok);
+        }
         let dv_max = dv.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
         if dv_max == 0.0 {
             out.iter_mut().for_each(|o| *o = 0.0);

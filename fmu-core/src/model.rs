@@ -130,6 +130,9 @@ pub struct VarDecl<M> {
     /// The state-machine states (bits of `instance::Mode`) in which the
     /// variable may be set; derived by [`crate::Declaration::new`].
     pub settable_in: u16,
+    /// For a state derivative: the name of the state (written as the
+    /// `derivative` attribute, the 1-based index of that variable).
+    pub derivative_of: Option<String>,
 }
 
 impl<M> VarDecl<M> {
@@ -212,6 +215,7 @@ impl<M> Declarer<M> {
             max: None,
             nominal: None,
             settable_in: 0,
+            derivative_of: None,
         });
         let last = self.vars.len() - 1;
         VarBuilder {
@@ -316,6 +320,21 @@ impl<M> VarBuilder<'_, M> {
     pub fn calculated_parameter(self) -> Self {
         self.var.causality = Causality::CalculatedParameter;
         self.var.variability = Variability::Fixed;
+        self
+    }
+
+    /// `causality="independent"`: the time variable (Real, continuous, no start).
+    pub fn independent(self) -> Self {
+        self.var.causality = Causality::Independent;
+        self.var.variability = Variability::Continuous;
+        self
+    }
+
+    /// Declares this variable as the time derivative of the state `state`
+    /// (declared before it): the `derivative` attribute, and an entry of
+    /// ModelStructure/Derivatives.
+    pub fn derivative_of(self, state: &str) -> Self {
+        self.var.derivative_of = Some(state.to_string());
         self
     }
 
@@ -444,4 +463,12 @@ pub trait Model: Default + Clone + Send + 'static {
 
     /// Visits the internal state that is not a declared variable.
     fn visit_state(&mut self, _v: &mut dyn StateVisitor) {}
+
+    /// The exact partial derivative ∂unknown/∂known (Real value references)
+    /// at the current values, if the model knows it. When it returns `None`
+    /// for any pair of a `fmi2GetDirectionalDerivative` call, fmu-core uses
+    /// central finite differences on a copy of the instance instead.
+    fn partial_derivative(&mut self, _unknown: u32, _known: u32) -> Option<f64> {
+        None
+    }
 }
