@@ -204,20 +204,46 @@ pub fn get_version() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-fn resources_next_to_library<M: Model>() -> Option<PathBuf> {
+/// The path of the shared library that holds this code.
+#[cfg(unix)]
+fn library_path(addr: *const c_void) -> Option<PathBuf> {
     let mut info: libc::Dl_info = unsafe { std::mem::zeroed() };
-    let addr = instantiate::<M> as *const c_void;
     // SAFETY: dladdr only reads the address and fills `info`.
     if unsafe { libc::dladdr(addr, &mut info) } == 0 || info.dli_fname.is_null() {
         return None;
     }
     // SAFETY: dli_fname is a NUL-terminated path owned by the loader.
-    let lib = PathBuf::from(
-        unsafe { CStr::from_ptr(info.dli_fname) }
-            .to_string_lossy()
-            .into_owned(),
-    );
-    // <fmu>/binaries/<platform>/<id>.so → <fmu>/resources
+    let name = unsafe { CStr::from_ptr(info.dli_fname) };
+    use std::os::unix::ffi::OsStrExt;
+    Some(PathBuf::from(std::ffi::OsStr::from_bytes(name.to_bytes())))
+}
+
+/// The path of the DLL that holds this code.
+#[cfg(windows)]
+fn library_path(addr: *const c_void) -> Option<PathBuf> {
+    use std::os::windows::ffi::OsStringExt;
+    extern "system" {
+        fn GetModuleHandleExW(flags: u32, address: *const c_void, module: *mut *mut c_void) -> i32;
+        fn GetModuleFileNameW(module: *mut c_void, buffer: *mut u16, size: u32) -> u32;
+    }
+    const FROM_ADDRESS: u32 = 0x4;
+    const UNCHANGED_REFCOUNT: u32 = 0x2;
+    let mut module = std::ptr::null_mut();
+    // SAFETY: documented Win32 calls; the buffer length is passed.
+    unsafe {
+        if GetModuleHandleExW(FROM_ADDRESS | UNCHANGED_REFCOUNT, addr, &mut module) == 0 {
+            return None;
+        }
+        let mut buf = vec![0u16; 32 * 1024];
+        let n = GetModuleFileNameW(module, buf.as_mut_ptr(), buf.len() as u32) as usize;
+        (n > 0 && n < buf.len()).then(|| PathBuf::from(std::ffi::OsString::from_wide(&buf[..n])))
+    }
+}
+
+/// `<fmu>/resources` for a binary at `<fmu>/binaries/<platform>/<id>.so|dll`
+/// (used when the master passes no usable resource location).
+fn resources_next_to_library<M: Model>() -> Option<PathBuf> {
+    let lib = library_path(instantiate::<M> as *const c_void)?;
     let dir = lib.parent()?.parent()?.parent()?.join("resources");
     dir.is_dir().then_some(dir)
 }

@@ -99,7 +99,13 @@ fn bytes_to_path(bytes: Vec<u8>) -> PathBuf {
 
 #[cfg(not(unix))]
 fn bytes_to_path(bytes: Vec<u8>) -> PathBuf {
-    PathBuf::from(String::from_utf8_lossy(&bytes).into_owned())
+    // file:///C:/a/b decodes to "/C:/a/b": drop the slash before a drive letter.
+    let s = String::from_utf8_lossy(&bytes).into_owned();
+    let b = s.as_bytes();
+    if b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && b[2] == b':' {
+        return PathBuf::from(&s[1..]);
+    }
+    PathBuf::from(s)
 }
 
 #[cfg(test)]
