@@ -259,15 +259,19 @@ fn build_description<M: Model>(info: &ModelInfo, d: &mut Declarer<M>) -> ModelDe
                 dependencies_kind: None,
             })
             .collect(),
-        initial_unknowns: md::validate::required_initial_unknowns(&description)
+        initial_unknowns: Vec::new(),
+    };
+    // After Outputs and Derivatives are in place: the required set includes
+    // the state derivatives, which the rules find through Derivatives.
+    description.model_structure.initial_unknowns =
+        md::validate::required_initial_unknowns(&description)
             .into_iter()
             .map(|index| Unknown {
                 index,
                 dependencies: None,
                 dependencies_kind: None,
             })
-            .collect(),
-    };
+            .collect();
     description.guid = md::guid::interface_guid(&description);
     description
 }

@@ -259,7 +259,7 @@ pub struct Instance<M: Model> {
     pristine: M,
     callbacks: Fmi2CallbackFunctions,
     instance_name: CString,
-    logging_on: bool,
+    /// Per declared log category: are its messages passed to the logger?
     categories_on: [bool; LOG_CATEGORIES.len()],
     /// FMU states created by this instance and not yet freed; the master
     /// holds pointers to them, which we compare by address before any use.
@@ -335,8 +335,10 @@ impl<M: Model> Instance<M> {
             },
             callbacks,
             instance_name: CString::new(name.replace('\0', "")).unwrap_or_default(),
-            logging_on,
-            categories_on: [true; LOG_CATEGORIES.len()],
+            // Status categories always start on; the debug ones follow loggingOn.
+            categories_on: std::array::from_fn(|i| {
+                logging_on || LOG_CATEGORIES[i].0.starts_with("logStatus")
+            }),
             states: Vec::new(),
             string_buffer: Vec::new(),
             last_step_status: Status::Ok,
@@ -350,17 +352,15 @@ impl<M: Model> Instance<M> {
 
     // ----------------------------------------------------------------- logging
 
-    /// Logs through the master's logger. Messages with a non-OK status are
-    /// always passed on (unless their category was switched off with
-    /// `fmi2SetDebugLogging`); `logEvents`/`logCalls` only with debug logging on.
+    /// Logs through the master's logger if the category is switched on
+    /// (status categories are on unless switched off by name; the debug
+    /// categories `logEvents`/`logCalls` follow `loggingOn` and
+    /// `fmi2SetDebugLogging`).
     pub(crate) fn log(&self, status: Status, category: &str, msg: &str) {
         let Some(logger) = self.callbacks.logger else {
             return;
         };
-        let idx = category_index(category);
-        let enabled = idx.is_some_and(|i| self.categories_on[i]);
-        let debug_only = matches!(category, "logEvents" | "logCalls");
-        if !enabled || (debug_only && !self.logging_on) {
+        if !self.category_on(category) {
             return;
         }
         crate::abi::log_raw(
@@ -373,6 +373,10 @@ impl<M: Model> Instance<M> {
         );
     }
 
+    fn category_on(&self, category: &str) -> bool {
+        category_index(category).is_some_and(|i| self.categories_on[i])
+    }
+
     pub(crate) fn log_status(&self, status: Status, msg: &str) {
         self.log(status, status_category(status), msg);
     }
@@ -380,7 +384,7 @@ impl<M: Model> Instance<M> {
     /// The one entry guard: is `func` legal in the current state?
     pub(crate) fn guard(&self, func: Func) -> bool {
         if func.allowed_in() & (self.rt.mode as u16) != 0 {
-            if self.logging_on {
+            if self.category_on("logCalls") {
                 self.log(
                     Status::Ok,
                     "logCalls",
@@ -450,7 +454,6 @@ impl<M: Model> Instance<M> {
                 }
             }
         }
-        self.logging_on = on;
         // FMI 2.0 §2.1.5. The debug categories (logEvents, logCalls) follow
         // the call: all of them when none is named, otherwise exactly the
         // named ones ("only debug messages according to the categories

@@ -22,6 +22,7 @@
 use crate::description::Declaration;
 use crate::instance::{Mode, Runtime};
 use crate::model::{Access, Model, StateVisitor};
+use model_description::Causality;
 use sha2::{Digest, Sha256};
 
 /// Magic bytes at the start of every serialized state.
@@ -407,7 +408,16 @@ pub fn deserialize<M: Model>(
         };
         match (v.access, tag) {
             (Access::Real(f), TAG_REAL) => {
-                let x = r.finite(&v.name)?;
+                // Inputs and parameters come from the master only, and
+                // fmi2SetReal refuses NaN and infinities for them; what the
+                // model computes (outputs, calculated parameters, locals) may
+                // be any value the model produced.
+                let from_master = matches!(v.causality, Causality::Input | Causality::Parameter);
+                let x = if from_master {
+                    r.finite(&v.name)?
+                } else {
+                    r.f64(&v.name)?
+                };
                 in_range(x)?;
                 *f(&mut rt.model) = x;
             }

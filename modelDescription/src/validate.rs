@@ -7,7 +7,7 @@
 //! define `ModelStructure`, so a generator builds it from the same code that
 //! checks it.
 
-use std::collections::{BTreeSet, HashMap, HashSet};
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 
 use crate::types::*;
@@ -466,17 +466,17 @@ fn list_initials(list: &[Initial]) -> String {
 struct Validator<'a> {
     md: &'a ModelDescription,
     problems: Vec<Problem>,
-    types: HashMap<&'a str, &'a SimpleType>,
-    units: HashMap<&'a str, &'a Unit>,
+    types: BTreeMap<&'a str, &'a SimpleType>,
+    units: BTreeMap<&'a str, &'a Unit>,
 }
 
 impl<'a> Validator<'a> {
     fn new(md: &'a ModelDescription) -> Self {
-        let mut types = HashMap::new();
+        let mut types = BTreeMap::new();
         for t in &md.type_definitions {
             types.entry(t.name.as_str()).or_insert(t);
         }
-        let mut units = HashMap::new();
+        let mut units = BTreeMap::new();
         for u in &md.unit_definitions {
             units.entry(u.name.as_str()).or_insert(u);
         }
@@ -551,7 +551,7 @@ impl<'a> Validator<'a> {
     }
 
     fn units(&mut self) {
-        let mut seen = HashSet::new();
+        let mut seen = BTreeSet::new();
         for u in &self.md.unit_definitions {
             if !seen.insert(u.name.as_str()) {
                 self.report(
@@ -559,7 +559,7 @@ impl<'a> Validator<'a> {
                     format!("unit \"{}\" is defined more than once", u.name),
                 );
             }
-            let mut seen_du = HashSet::new();
+            let mut seen_du = BTreeSet::new();
             for d in &u.display_units {
                 if !seen_du.insert(d.name.as_str()) {
                     self.report(
@@ -708,8 +708,9 @@ impl<'a> Validator<'a> {
 
     fn type_definitions(&mut self) {
         let md = self.md;
-        let var_names: HashSet<&str> = md.model_variables.iter().map(|v| v.name.as_str()).collect();
-        let mut seen = HashSet::new();
+        let var_names: BTreeSet<&str> =
+            md.model_variables.iter().map(|v| v.name.as_str()).collect();
+        let mut seen = BTreeSet::new();
         for t in &md.type_definitions {
             let who = format!("type definition \"{}\"", t.name);
             if !seen.insert(t.name.as_str()) {
@@ -737,8 +738,8 @@ impl<'a> Validator<'a> {
                     if e.items.is_empty() {
                         self.report(Rule::InvalidEnumerationType, format!("{who} has no Item"));
                     }
-                    let mut names = HashSet::new();
-                    let mut values = HashSet::new();
+                    let mut names = BTreeSet::new();
+                    let mut values = BTreeSet::new();
                     for item in &e.items {
                         if !names.insert(item.name.as_str()) {
                             self.report(
@@ -759,7 +760,7 @@ impl<'a> Validator<'a> {
     }
 
     fn log_categories(&mut self) {
-        let mut seen = HashSet::new();
+        let mut seen = BTreeSet::new();
         for c in &self.md.log_categories {
             if !seen.insert(c.name.as_str()) {
                 self.report(
@@ -842,7 +843,7 @@ impl<'a> Validator<'a> {
     fn variables(&mut self) {
         let md = self.md;
         let n = md.model_variables.len();
-        let mut names: HashMap<&str, usize> = HashMap::new();
+        let mut names: BTreeMap<&str, usize> = BTreeMap::new();
         let mut independent: Option<usize> = None;
         for (i, v) in md.model_variables.iter().enumerate() {
             let who = self.var(i);
@@ -1035,7 +1036,7 @@ impl<'a> Validator<'a> {
 
     fn value_references(&mut self, allow_aliases: bool) {
         let md = self.md;
-        let mut groups: HashMap<(&str, u32), Vec<usize>> = HashMap::new();
+        let mut groups: BTreeMap<(&str, u32), Vec<usize>> = BTreeMap::new();
         for (i, v) in md.model_variables.iter().enumerate() {
             groups
                 .entry((vr_space(v), v.value_reference))
@@ -1093,7 +1094,7 @@ impl<'a> Validator<'a> {
                     format!("{space} valueReference {vr}: a constant is aliased to a non-constant ({labels})"),
                 );
             } else if n_const > 1 {
-                let starts: HashSet<Option<String>> = vars.iter().map(|v| start_text(v)).collect();
+                let starts: BTreeSet<Option<String>> = vars.iter().map(|v| start_text(v)).collect();
                 if starts.len() > 1 {
                     self.report(
                         Rule::IllegalAlias,
@@ -1113,7 +1114,7 @@ impl<'a> Validator<'a> {
                 }),
                 _ => None,
             };
-            let units: HashSet<Option<String>> = vars.iter().map(|v| unit_of(v)).collect();
+            let units: BTreeSet<Option<String>> = vars.iter().map(|v| unit_of(v)).collect();
             if units.len() > 1 {
                 self.report(
                     Rule::IllegalAlias,
@@ -1166,7 +1167,7 @@ impl<'a> Validator<'a> {
             ),
         ];
         for (list_name, list, known, known_text) in lists {
-            let mut seen = HashSet::new();
+            let mut seen = BTreeSet::new();
             for (k, u) in list.iter().enumerate() {
                 let at = format!("ModelStructure/{list_name}/Unknown[{}]", k + 1);
                 let Some(i) = index0(u.index, n) else {
