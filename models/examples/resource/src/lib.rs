@@ -1,0 +1,118 @@
+//! Resource: reads a file shipped in the FMU's `resources/` folder, like the
+//! `Resource` model of the FMI Reference FMUs.
+//!
+//! At instantiation the model reads `resources/y.txt` (packed from this
+//! crate's `resources/` folder) and outputs the code of its first character
+//! as the Integer `y` (`'a'` → 97). The folder comes from
+//! `fmuResourceLocation` (decoded by fmu-core: `file:///…`, `file:/…`,
+//! percent-encoding, trailing slash), or, when the master passes `""` or NULL,
+//! the `resources/` folder next to the binary. If the file cannot be read,
+//! `fmi2Instantiate` fails (returns NULL) and logs the path and the reason.
+
+#![deny(unsafe_code)]
+
+use fmu_core::{Declarer, DefaultExperiment, InstanceContext, Model, ModelInfo, StepError};
+
+/// The file read from the resources folder.
+pub const FILE_NAME: &str = "y.txt";
+
+/// The model: the value read at instantiation.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Resource {
+    time: f64,
+    y: i32,
+}
+
+/// The code of the first character of `text` (0 for an empty file).
+pub fn first_char_code(text: &str) -> i32 {
+    text.chars().next().map_or(0, |c| c as i32)
+}
+
+impl Model for Resource {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "Resource",
+            model_identifier: "Resource",
+            description:
+                "Outputs the first character code of resources/y.txt, read at instantiation",
+            author: "",
+            version: env!("CARGO_PKG_VERSION"),
+            copyright: "",
+            license: "MIT OR Apache-2.0",
+            default_experiment: DefaultExperiment {
+                start_time: Some(0.0),
+                stop_time: Some(1.0),
+                tolerance: None,
+                step_size: Some(0.1),
+            },
+            direct_feedthrough: false,
+            provides_directional_derivative: false,
+        }
+    }
+
+    fn declare(d: &mut Declarer<Self>) {
+        d.real("time", |m| &mut m.time)
+            .independent()
+            .unit("s")
+            .describe("Simulation time");
+        d.integer("y", |m| &mut m.y)
+            .output()
+            .describe("Code of the first character of resources/y.txt");
+    }
+
+    fn instantiated(&mut self, ctx: &InstanceContext) -> Result<(), String> {
+        let Some(dir) = &ctx.resource_dir else {
+            return Err(format!(
+                "no resources folder: the resource location was empty or unusable and none was found next to the binary; {FILE_NAME} is needed"
+            ));
+        };
+        let path = dir.join(FILE_NAME);
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("cannot read resource file {}: {e}", path.display()))?;
+        self.y = first_char_code(&text);
+        Ok(())
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.time = start_time;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
+        self.time = t + h;
+        Ok(())
+    }
+}
+
+fmu_core::export_fmu!(Resource);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::PathBuf;
+
+    fn ctx(dir: Option<PathBuf>) -> InstanceContext {
+        InstanceContext {
+            instance_name: "r".into(),
+            resource_dir: dir,
+        }
+    }
+
+    #[test]
+    fn reads_the_shipped_file() {
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+        let mut m = Resource::default();
+        m.instantiated(&ctx(Some(dir))).unwrap();
+        assert_eq!(m.y, 'a' as i32);
+    }
+
+    #[test]
+    fn a_missing_file_is_an_error_naming_it() {
+        let mut m = Resource::default();
+        let e = m
+            .instantiated(&ctx(Some(PathBuf::from("/nonexistent/folder"))))
+            .unwrap_err();
+        assert!(e.contains("/nonexistent/folder/y.txt"), "{e}");
+        assert!(m.instantiated(&ctx(None)).is_err());
+    }
+}
