@@ -125,6 +125,40 @@ fn substep_count(t0: f64, t1: f64, max_step: f64) -> usize {
     }
 }
 
+/// The most substeps one call may take: a master asking for a step that
+/// would need more (a huge communication step, a tiny solver step) gets an
+/// error instead of a call that does not return for hours.
+pub const MAX_SUBSTEPS: usize = 10_000_000;
+
+/// Substeps of a fixed-step method with solver step `dt` over a communication
+/// step `h`, as `(n, size)`: exactly `dt` when `h` is a whole multiple of it
+/// within 1e-9 relative (so that a master's rounding of `t_{k+1} − t_k`,
+/// e.g. `0.03 − 0.02 = 0.009999999999999998`, does not change the result),
+/// otherwise the smallest number of equal substeps no longer than `dt`.
+/// Refuses non-finite or non-positive sizes and more than [`MAX_SUBSTEPS`].
+pub fn fixed_substeps(h: f64, dt: f64) -> Result<(usize, f64), IntegrationError> {
+    if !(h.is_finite() && dt.is_finite()) || h <= 0.0 || dt <= 0.0 {
+        return Err(IntegrationError::InvalidInput {
+            t_reached: 0.0,
+            reason: "step sizes must be finite and positive",
+        });
+    }
+    let r = (h / dt).round();
+    let (n, size) = if r >= 1.0 && (r * dt - h).abs() <= 1e-9 * h {
+        (r, dt)
+    } else {
+        let n = (h / dt).ceil().max(1.0);
+        (n, h / n)
+    };
+    if n > MAX_SUBSTEPS as f64 {
+        return Err(IntegrationError::InvalidInput {
+            t_reached: 0.0,
+            reason: "the step needs more than MAX_SUBSTEPS (1e7) substeps",
+        });
+    }
+    Ok((n as usize, size))
+}
+
 /// Integrates `x` from `t0` to `t1` with classic RK4 using `n` equal substeps,
 /// `n = ceil((t1 − t0)/max_step · (1 − 1e-12))`, and returns `n`.
 ///
@@ -205,6 +239,12 @@ where
     let n = substep_count(t0, t1, max_step);
     if n == 0 {
         return Ok(0);
+    }
+    if n > MAX_SUBSTEPS {
+        return Err(IntegrationError::InvalidInput {
+            t_reached: t0,
+            reason: "the step needs more than MAX_SUBSTEPS (1e7) substeps",
+        });
     }
     if !all_finite(x) {
         return Err(IntegrationError::NonFinite {
@@ -896,6 +936,20 @@ where
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn fixed_substeps_use_the_solver_step_for_multiples_and_refuse_absurd_ones() {
+        assert_eq!(fixed_substeps(0.01, 0.01).unwrap(), (1, 0.01));
+        assert_eq!(fixed_substeps(0.1, 0.01).unwrap(), (10, 0.01));
+        assert_eq!(fixed_substeps(0.03 - 0.02, 0.01).unwrap(), (1, 0.01));
+        assert_eq!(fixed_substeps(0.005, 0.01).unwrap(), (1, 0.005));
+        assert_eq!(fixed_substeps(0.015, 0.01).unwrap(), (2, 0.0075));
+        assert!(fixed_substeps(1e10, 0.01).is_err());
+        assert!(fixed_substeps(0.01, 1e-300).is_err());
+        assert!(fixed_substeps(0.0, 0.01).is_err() && fixed_substeps(f64::NAN, 0.01).is_err());
+        let mut f = |_t: f64, _x: &[f64; 1], dx: &mut [f64; 1]| dx[0] = 0.0;
+        assert!(rk4_integrate_checked(&mut f, 0.0, 0.01, &mut [1.0], 1e-300).is_err());
+    }
 
     #[test]
     fn one_substep_per_step_late_in_a_long_run() {

@@ -51,19 +51,6 @@ impl Default for Dahlquist {
     }
 }
 
-/// The number of Euler substeps in a communication step `h` and their size:
-/// `dt` itself when `h` is a whole multiple of it, otherwise the smallest
-/// number of equal substeps no longer than `dt`.
-pub fn substeps(h: f64, dt: f64) -> (u64, f64) {
-    let n = (h / dt).round();
-    if n >= 1.0 && (n * dt - h).abs() <= 1e-9 * h {
-        (n as u64, dt)
-    } else {
-        let n = (h / dt).ceil().max(1.0);
-        (n as u64, h / n)
-    }
-}
-
 impl Dahlquist {
     fn derivatives(&mut self) {
         self.der_x = -self.k * self.x;
@@ -117,7 +104,8 @@ impl Model for Dahlquist {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let (n, dt) = substeps(h, SOLVER_STEP);
+        let (n, dt) = fmu_core::integrators::fixed_substeps(h, SOLVER_STEP)
+            .map_err(|e| StepError::Discard(format!("communication step {h}: {e}")))?;
         for _ in 0..n {
             self.derivatives();
             self.x += dt * self.der_x;

@@ -64,20 +64,6 @@ impl Default for VanDerPol {
     }
 }
 
-/// The number of Euler substeps in a communication step `h` and their size:
-/// `SOLVER_STEP` itself when `h` is a whole multiple of it (so that a 0.01 s
-/// communication step is exactly one Reference-FMU Euler step), otherwise the
-/// smallest number of equal substeps no longer than `SOLVER_STEP`.
-pub fn substeps(h: f64, dt: f64) -> (u64, f64) {
-    let n = (h / dt).round();
-    if n >= 1.0 && (n * dt - h).abs() <= 1e-9 * h {
-        (n as u64, dt)
-    } else {
-        let n = (h / dt).ceil().max(1.0);
-        (n as u64, h / n)
-    }
-}
-
 impl VanDerPol {
     /// Evaluates the state derivatives at the current state.
     fn derivatives(&mut self) {
@@ -143,7 +129,8 @@ impl Model for VanDerPol {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let (n, dt) = substeps(h, SOLVER_STEP);
+        let (n, dt) = fmu_core::integrators::fixed_substeps(h, SOLVER_STEP)
+            .map_err(|e| StepError::Discard(format!("communication step {h}: {e}")))?;
         for _ in 0..n {
             self.derivatives();
             self.x0 += dt * self.der_x0;
@@ -193,13 +180,5 @@ mod tests {
         assert_eq!((m.x0, m.x1), (2.0, -0.02));
         m.do_step(0.01, 0.01).unwrap();
         assert_eq!((m.x0, m.x1), (1.9998, -0.039400000000000004));
-    }
-
-    #[test]
-    fn substeps_use_the_solver_step_for_multiples() {
-        assert_eq!(substeps(0.01, 0.01), (1, 0.01));
-        assert_eq!(substeps(0.1, 0.01), (10, 0.01));
-        assert_eq!(substeps(0.005, 0.01), (1, 0.005));
-        assert_eq!(substeps(0.015, 0.01), (2, 0.0075));
     }
 }
