@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Everything a fresh machine needs, installed idempotently:
-#  - Debian packages: gcc and binutils (the C test masters, objdump), python3-venv
+#  - Debian packages: gcc and binutils (the C test masters, objdump), valgrind,
+#    python3-venv, and for win64: cargo-web, rustc-web, rust-web-src,
+#    gcc-mingw-w64-x86-64, wine64
 #  - .venv with the pinned Python packages (fmpy, numpy, matplotlib, pytest, ziglang)
 #  - cargo-zigbuild (links the FMU binaries against the glibc 2.17 floor, using ziglang's zig)
 set -euo pipefail
@@ -9,7 +11,15 @@ cd "$(dirname "$0")/.."
 need_apt=()
 command -v gcc >/dev/null 2>&1 || need_apt+=(gcc libc6-dev)
 command -v objdump >/dev/null 2>&1 || need_apt+=(binutils)
+command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
 python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need_apt+=(python3-venv)
+# win64 binaries: Debian's Rust (its std sources build std for Windows with
+# -Zbuild-std), mingw-w64 to link, Wine to run the Windows test master.
+[ -x /usr/bin/cargo ] || need_apt+=(cargo-web)
+[ -x /usr/bin/rustc ] || need_apt+=(rustc-web)
+[ -d /usr/lib/rustlib/src/rust/library ] || need_apt+=(rust-web-src)
+command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || need_apt+=(gcc-mingw-w64-x86-64)
+[ -x /usr/lib/wine/wine64 ] || need_apt+=(wine64)
 if [ ${#need_apt[@]} -gt 0 ]; then
   echo "setup: installing Debian packages: ${need_apt[*]}"
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"

@@ -1,6 +1,6 @@
 //! Static and dynamic checks of any `.fmu` file (ours or another tool's).
 
-use crate::{elf, loader};
+use crate::{elf, loader, pe};
 use model_description::{ModelDescription, VariableKind};
 use std::fs;
 use std::io::Read;
@@ -20,6 +20,8 @@ pub struct Report {
     pub platforms: Vec<String>,
     /// Highest GLIBC symbol version the linux64 binary needs.
     pub max_glibc: Option<(u32, u32)>,
+    /// DLLs the win64 binary imports, when there is one.
+    pub win64_imports: Option<Vec<String>>,
     /// Size of the .fmu file in bytes.
     pub size: u64,
 }
@@ -146,16 +148,57 @@ pub fn check_fmu(fmu: &Path) -> Report {
     };
     let lib_name = format!("binaries/{PLATFORM}/{}.so", cs.model_identifier);
     let Some(binary) = get(&lib_name) else {
-        r.problems.push(format!(
-            "{lib_name} is missing (platforms present: {:?})",
-            r.platforms
-        ));
+        // A library under another name is the classic modelIdentifier mismatch
+        // (a renamed file, or an attribute edited by hand): say so.
+        let others: Vec<&str> = entries
+            .iter()
+            .filter_map(|(n, _)| n.strip_prefix(&format!("binaries/{PLATFORM}/")))
+            .filter(|f| f.ends_with(".so") && !f.contains('/'))
+            .collect();
+        r.problems.push(if others.is_empty() {
+            format!(
+                "{lib_name} is missing (platforms present: {:?})",
+                r.platforms
+            )
+        } else {
+            format!(
+                "{lib_name} is missing: the library must be named after modelIdentifier \
+                 \"{}\", but binaries/{PLATFORM}/ holds {}",
+                cs.model_identifier,
+                others.join(", ")
+            )
+        });
         r.description = Some(md);
         return r;
     };
     match elf::max_glibc(binary) {
         Ok(v) => r.max_glibc = v,
         Err(e) => r.problems.push(format!("{lib_name}: {e}")),
+    }
+    // win64 cannot be loaded here: check its PE export and import tables.
+    let dll_name = format!("binaries/win64/{}.dll", cs.model_identifier);
+    if let Some(dll) = get(&dll_name) {
+        match pe::tables(dll) {
+            Ok(t) => {
+                for s in loader::REQUIRED_SYMBOLS {
+                    if !t.exports.iter().any(|e| e == s) {
+                        r.problems.push(format!("{dll_name} does not export {s}"));
+                    }
+                }
+                for d in t.imports.iter().filter(|d| !pe::is_system_dll(d)) {
+                    r.problems.push(format!(
+                        "{dll_name} imports {d}, which is not a Windows system DLL (users would have to install it)"
+                    ));
+                }
+                r.win64_imports = Some(t.imports);
+            }
+            Err(e) => r.problems.push(format!("{dll_name}: {e}")),
+        }
+    } else if r.platforms.iter().any(|p| p == "win64") {
+        r.problems.push(format!(
+            "binaries/win64/ holds no {}.dll",
+            cs.model_identifier
+        ));
     }
 
     // Dynamic: extract, load, call.
@@ -183,15 +226,23 @@ pub fn check_fmu(fmu: &Path) -> Report {
     }
     let resources = tmp.0.join("resources");
     let _ = fs::create_dir_all(&resources);
-    r.problems
-        .extend(check_binary(&tmp.0.join(&lib_name), &md, xml, &resources));
+    r.problems.extend(check_binary(
+        &tmp.0.join(&lib_name),
+        &lib_name,
+        &md,
+        xml,
+        &resources,
+    ));
     r.description = Some(md);
     r
 }
 
-/// Loads the binary and runs the symbol, version and smoke checks.
+/// Loads the binary and runs the symbol, version and smoke checks. `shown`
+/// names the binary in the problems (its path inside the archive, not the
+/// temporary folder it was extracted to).
 pub fn check_binary(
     lib_path: &Path,
+    shown: &str,
     md: &ModelDescription,
     xml: &str,
     resources: &Path,
@@ -199,10 +250,10 @@ pub fn check_binary(
     let mut problems = Vec::new();
     let lib = match loader::Library::open(lib_path) {
         Ok(l) => l,
-        Err(e) => return vec![e],
+        Err(e) => return vec![e.replace(&lib_path.display().to_string(), shown)],
     };
     for s in lib.missing_symbols() {
-        problems.push(format!("{} does not export {s}", lib_path.display()));
+        problems.push(format!("{shown} does not export {s}"));
     }
     if !problems.is_empty() {
         return problems;
@@ -223,8 +274,10 @@ pub fn check_binary(
     if let Some(own) = lib.text_fn("fmu_core_model_description_xml") {
         match own {
             Ok(own) if own == xml => {}
-            Ok(_) => problems
-                .push("modelDescription.xml differs from the one the binary generates".into()),
+            Ok(own) => problems.push(format!(
+                "modelDescription.xml differs from the one the binary generates: {}",
+                first_difference(xml, &own, &md.guid)
+            )),
             Err(e) => problems.push(e),
         }
     }
@@ -262,9 +315,66 @@ pub fn check_binary(
     problems
 }
 
+/// Where the packaged description `xml` (GUID `guid`) and the binary's own
+/// description `own` first differ, in words: the GUIDs if they differ (the
+/// binary will refuse the packaged one), else the first differing line.
+fn first_difference(xml: &str, own: &str, guid: &str) -> String {
+    if let Ok(own_md) = model_description::from_xml(own) {
+        if own_md.guid != guid {
+            return format!("GUID {guid} in the XML, {} in the binary", own_md.guid);
+        }
+    }
+    let (mut a, mut b) = (xml.lines(), own.lines());
+    let mut n = 1;
+    loop {
+        match (a.next(), b.next()) {
+            (Some(x), Some(y)) if x == y => n += 1,
+            (None, None) => return "they differ only in line endings".into(),
+            (x, y) => {
+                // Show both lines from a little before their first differing character.
+                let (x, y) = (x.unwrap_or("(end)").trim(), y.unwrap_or("(end)").trim());
+                let common = x.chars().zip(y.chars()).take_while(|(p, q)| p == q).count();
+                let skip = common.saturating_sub(30);
+                let clip = |s: &str| {
+                    let tail: String = s.chars().skip(skip).collect();
+                    let mut out = if skip > 0 { format!("...{tail}") } else { tail };
+                    if let Some((i, _)) = out.char_indices().nth(90) {
+                        out.truncate(i);
+                        out.push_str("...");
+                    }
+                    out
+                };
+                return format!(
+                    "line {n} is `{}` in the XML, `{}` in the binary",
+                    clip(x),
+                    clip(y)
+                );
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn first_difference_names_the_line() {
+        let a = "<a>\n  <b x=\"1\"/>\n</a>";
+        let b = "<a>\n  <b x=\"2\"/>\n</a>";
+        assert_eq!(
+            first_difference(a, b, "g"),
+            "line 2 is `<b x=\"1\"/>` in the XML, `<b x=\"2\"/>` in the binary"
+        );
+        assert_eq!(
+            first_difference("x\r\ny", "x\ny", "g"),
+            "they differ only in line endings"
+        );
+        assert_eq!(
+            first_difference("x\ny", "x", "g"),
+            "line 2 is `y` in the XML, `(end)` in the binary"
+        );
+    }
 
     #[test]
     fn file_uris_are_percent_encoded() {

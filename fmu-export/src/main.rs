@@ -5,6 +5,7 @@ mod docs;
 mod elf;
 mod loader;
 mod package;
+mod pe;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -37,6 +38,9 @@ enum Cmd {
         /// FMU may then not load on older Linux distributions.
         #[arg(long)]
         native: bool,
+        /// Leave out binaries/win64 (the FMUs then run on Linux only).
+        #[arg(long)]
+        skip_win64: bool,
     },
     /// Check any FMU: exit code 0 only when nothing is wrong; problems one a line.
     Check {
@@ -50,13 +54,19 @@ enum Cmd {
     },
 }
 
-fn build(crates: Vec<String>, all: bool, out: PathBuf, native: bool) -> Result<(), String> {
+fn build(
+    crates: Vec<String>,
+    all: bool,
+    out: PathBuf,
+    native: bool,
+    skip_win64: bool,
+) -> Result<(), String> {
     let (models, target_dir) = package::workspace_models()?;
     let chosen: Vec<_> = if all {
         if !crates.is_empty() {
             return Err("give crate names or --all, not both".into());
         }
-        models
+        models.into_iter().filter(|m| !m.fixture).collect()
     } else {
         if crates.is_empty() {
             return Err("name the model crates to build, or pass --all".into());
@@ -82,10 +92,27 @@ fn build(crates: Vec<String>, all: bool, out: PathBuf, native: bool) -> Result<(
     if native {
         eprintln!("fmu-export: WARNING: --native: binaries need this machine's glibc, not the {}.{} floor", package::GLIBC_FLOOR.0, package::GLIBC_FLOOR.1);
     }
+    let win64 = if skip_win64 {
+        eprintln!("fmu-export: WARNING: --skip-win64: the FMUs carry no binaries/win64 and will not run on Windows");
+        None
+    } else {
+        let tc = package::Win64Toolchain::find().map_err(|e| {
+            format!("{e}\n(scripts/setup.sh installs it; --skip-win64 builds Linux-only FMUs)")
+        })?;
+        Some(tc)
+    };
     let libs = package::compile(&chosen, &target_dir, native)?;
+    let dlls: Vec<Option<PathBuf>> = match &win64 {
+        Some(tc) => tc
+            .compile(&chosen, &target_dir)?
+            .into_iter()
+            .map(Some)
+            .collect(),
+        None => vec![None; chosen.len()],
+    };
     let mut failed = 0;
-    for (krate, lib) in chosen.iter().zip(&libs) {
-        match package::package(krate, lib, &out, !native) {
+    for ((krate, lib), dll) in chosen.iter().zip(&libs).zip(&dlls) {
+        match package::package(krate, lib, dll.as_deref(), &out, !native) {
             Ok((path, report)) => {
                 let glibc = report
                     .max_glibc
@@ -138,6 +165,9 @@ fn info(fmu: PathBuf) -> Result<(), String> {
             .map(|(a, b)| format!("needs GLIBC_{a}.{b}"))
             .unwrap_or_else(|| "no GLIBC symbol versions".into())
     );
+    if let Some(imports) = &r.win64_imports {
+        println!("win64 imports:     {}", imports.join(", "));
+    }
     if let Some(cs) = &md.co_simulation {
         println!("CoSimulation:      modelIdentifier {}", cs.model_identifier);
         for (k, v) in [
@@ -208,7 +238,8 @@ fn main() -> ExitCode {
             all,
             out,
             native,
-        } => build(crates, all, out, native),
+            skip_win64,
+        } => build(crates, all, out, native, skip_win64),
         Cmd::Check { fmu } => {
             let r = check::check_fmu(&fmu);
             if r.problems.is_empty() {

@@ -19,6 +19,9 @@ pub struct ModelCrate {
     pub name: String,
     /// Folder of its Cargo.toml.
     pub dir: PathBuf,
+    /// A test fixture (`[package.metadata.fmu-export] fixture = true`):
+    /// built by name only, never by `--all`.
+    pub fixture: bool,
 }
 
 /// The workspace's FMU crates (cdylib + depends on fmu-core) and its target dir.
@@ -61,6 +64,7 @@ pub fn workspace_models() -> Result<(Vec<ModelCrate>, PathBuf), String> {
             let manifest = PathBuf::from(p["manifest_path"].as_str().unwrap_or_default());
             models.push(ModelCrate {
                 name: p["name"].as_str().unwrap_or_default().to_string(),
+                fixture: p["metadata"]["fmu-export"]["fixture"].as_bool() == Some(true),
                 dir: manifest.parent().map(Path::to_path_buf).unwrap_or_default(),
             });
         }
@@ -109,6 +113,104 @@ pub fn compile(
         .collect())
 }
 
+/// The Windows target: a `cdylib` for `x86_64-pc-windows-gnu`, built with
+/// Debian's Rust (`rustc-web`, `cargo-web`, `rust-web-src`: the standard
+/// library is built from source with `-Zbuild-std`, since the rustup
+/// toolchain here has no Windows target) and linked by mingw-w64's gcc.
+pub struct Win64Toolchain {
+    cargo: PathBuf,
+    rustc: PathBuf,
+}
+
+const WIN_TARGET: &str = "x86_64-pc-windows-gnu";
+const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
+
+impl Win64Toolchain {
+    /// Finds the toolchain (`FMU_EXPORT_WIN_CARGO` / `FMU_EXPORT_WIN_RUSTC`
+    /// override `/usr/bin/cargo` and `/usr/bin/rustc`), or says what is missing.
+    pub fn find() -> Result<Win64Toolchain, String> {
+        let cargo = PathBuf::from(
+            std::env::var("FMU_EXPORT_WIN_CARGO").unwrap_or_else(|_| "/usr/bin/cargo".into()),
+        );
+        let rustc = PathBuf::from(
+            std::env::var("FMU_EXPORT_WIN_RUSTC").unwrap_or_else(|_| "/usr/bin/rustc".into()),
+        );
+        let mut missing = Vec::new();
+        if !cargo.is_file() {
+            missing.push(format!("{} (Debian package cargo-web)", cargo.display()));
+        }
+        if !rustc.is_file() {
+            missing.push(format!("{} (Debian package rustc-web)", rustc.display()));
+        }
+        let sysroot = Command::new(&rustc)
+            .args(["--print", "sysroot"])
+            .output()
+            .ok();
+        let src = sysroot.filter(|o| o.status.success()).map(|o| {
+            PathBuf::from(String::from_utf8_lossy(&o.stdout).trim())
+                .join("lib/rustlib/src/rust/library")
+        });
+        if !src.is_some_and(|p| p.is_dir()) {
+            missing.push("the standard library sources (Debian package rust-web-src)".into());
+        }
+        if Command::new(MINGW_GCC)
+            .arg("--version")
+            .output()
+            .map(|o| !o.status.success())
+            .unwrap_or(true)
+        {
+            missing.push(format!("{MINGW_GCC} (Debian package gcc-mingw-w64-x86-64)"));
+        }
+        if missing.is_empty() {
+            Ok(Win64Toolchain { cargo, rustc })
+        } else {
+            Err(format!(
+                "the win64 toolchain is incomplete, missing: {}",
+                missing.join("; ")
+            ))
+        }
+    }
+
+    /// Builds the crates' DLLs; returns each DLL's path.
+    pub fn compile(
+        &self,
+        crates: &[ModelCrate],
+        target_dir: &Path,
+    ) -> Result<Vec<PathBuf>, String> {
+        let dir = target_dir.join("win64");
+        let mut cmd = Command::new(&self.cargo);
+        cmd.env("RUSTC_BOOTSTRAP", "1")
+            .env("RUSTC", &self.rustc)
+            .env_remove("RUSTFLAGS")
+            .args([
+                "build",
+                "--release",
+                "-Zbuild-std=std,panic_unwind",
+                "--target",
+                WIN_TARGET,
+            ])
+            .arg("--config")
+            .arg(format!("target.{WIN_TARGET}.linker=\"{MINGW_GCC}\""))
+            .arg("--target-dir")
+            .arg(&dir);
+        for c in crates {
+            cmd.args(["-p", &c.name]);
+        }
+        eprintln!("fmu-export: {cmd:?}");
+        let status = cmd
+            .status()
+            .map_err(|e| format!("cannot run {}: {e}", self.cargo.display()))?;
+        if !status.success() {
+            return Err("the win64 build failed".into());
+        }
+        let out = dir.join(WIN_TARGET).join("release");
+        Ok(crates
+            .iter()
+            .map(|c| out.join(format!("{}.dll", c.name.replace('-', "_"))))
+            .collect())
+    }
+}
+
 fn options(mode: u32) -> zip::write::SimpleFileOptions {
     zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -145,6 +247,7 @@ fn write_zip(
     xml: &str,
     id: &str,
     lib: &Path,
+    dll: Option<&Path>,
     html: &str,
     resources: Option<&Path>,
 ) -> Result<(), String> {
@@ -167,6 +270,10 @@ fn write_zip(
         &binary,
         0o755,
     )?;
+    if let Some(dll) = dll {
+        let binary = fs::read(dll).map_err(|e| format!("{}: {e}", dll.display()))?;
+        add(&mut z, &format!("binaries/win64/{id}.dll"), &binary, 0o755)?;
+    }
     add(&mut z, "documentation/index.html", html.as_bytes(), 0o644)?;
     if let Some(dir) = resources {
         let mut files = Vec::new();
@@ -185,6 +292,7 @@ fn write_zip(
 pub fn package(
     krate: &ModelCrate,
     lib_path: &Path,
+    dll_path: Option<&Path>,
     out: &Path,
     enforce_glibc: bool,
 ) -> Result<(PathBuf, Report), Vec<String>> {
@@ -226,6 +334,7 @@ pub fn package(
         &xml,
         &id,
         lib_path,
+        dll_path,
         &docs::index_html(&md),
         resources.is_dir().then_some(resources.as_path()),
     )
