@@ -1,0 +1,1176 @@
+"""Exhaustive call-sequence conformance against FMI 2.0 §4.2.4 (co-simulation),
+for EVERY FMU in ``$FMU_DIR`` (read generically through its modelDescription).
+
+For each FMU an instance is walked into each state of the co-simulation state
+machine that can be reached from outside, and in that state EVERY exported
+function of the FMI 2.0 API (the 31 co-simulation / common functions that take
+an instance, ``fmi2GetTypesPlatform``/``fmi2GetVersion``, and the Model
+Exchange functions the binary also exports) is called with valid arguments:
+
+- allowed by the standard's table → the call is not refused as illegal: its
+  status is ≤ fmi2Warning (fmi2Discard too for the status inquiries, which
+  the standard answers with fmi2Discard when no such status exists), or — for
+  a capability the modelDescription says is absent (input derivatives,
+  output derivatives, directional derivatives, FMU state) — fmi2Error with a
+  logged reason naming the function and the state left unchanged;
+- not allowed → fmi2Error, a message with status fmi2Error naming the
+  function is logged, and the state did not change: checked by a set of
+  side-effect-free probe calls whose legality distinguishes the states
+  (SetReal/GetReal with nvr = 0, GetRealStatus(lastSuccessfulTime)) and by
+  comparing the serialized FMU state (which holds the state-machine state,
+  time, every variable and the internal state) and all Real values before
+  and after.
+
+States and how they are reached:
+- instantiated, initializationMode, stepComplete, terminated: directly;
+- stepFailed: a step that returns fmi2Discard. Per-model recipe keyed by
+  modelIdentifier (``STEP_FAILED_RECIPES``: PointMass, Feedthrough,
+  VanDerPol, Dahlquist), else a bounded generic search (extreme input /
+  parameter values and a long step). FMUs for which neither works are
+  reported (the state's test is skipped with the reason): Resource (no
+  inputs, no parameters, its step cannot fail);
+- error: a model failure (fmi2Error from the model, not a refused call):
+  an invalid parameter value the model rejects in fmi2ExitInitializationMode
+  (``ERROR_RECIPES``: PointMass, else generic search); reported likewise when
+  impossible: Feedthrough, VanDerPol, Dahlquist, Resource have no model
+  failure path at all;
+- fatal: cannot be provoked from outside without a model bug (only a panic in
+  the FMU leads there) — the searches assert they never produced fmi2Fatal;
+- stepInProgress / stepCanceled: never entered (fmi2DoStep is synchronous,
+  never returns fmi2Pending): fmi2CancelStep must be refused in every state.
+
+The number of (function, state) combinations tested per FMU is printed at the
+end of the module (and kept in ``COUNTS``).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import shutil
+import struct
+import time as _time
+from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
+
+import pytest
+
+import fmpy
+
+from conftest import DISCARD, ERROR, FATAL, OK, WARNING, FmuInfo, Slave, fmu_dir
+
+FMU_PATHS = sorted(fmu_dir().glob("*.fmu"))
+FMU_NAMES = [p.stem for p in FMU_PATHS]
+
+# ------------------------------------------------------------------ the table
+# FMI 2.0.4 standard, §4.2.4 "State Machine of Calling Sequence from Master to
+# Slave", the table of which functions may be called in which state
+# (co-simulation). Typed from the standard, NOT derived from fmu-core.
+#   x  = allowed
+#   1, 2, 3, 6, 7, 8 = allowed under the standard's footnote of that number:
+#     1: for a variable with variability ≠ "constant" that has initial =
+#        "exact" or "approx"
+#     2: for a variable with causality = "output", or continuous-time states or
+#        state derivatives (if element <Derivatives> is present)
+#     3: for a variable with variability ≠ "constant" that has initial =
+#        "exact", or causality = "input"
+#     6: for a variable with causality = "input" or (causality = "parameter" and
+#        variability = "tunable")
+#     7: always, but retrieved values are usable for debugging only
+#     8: always, but if status is other than fmi2Terminated, retrieved values
+#        are useable for debugging only
+#   -  = not allowed
+# (fmi2Instantiate is allowed only in "start, end" and is tested in
+# test_master_behaviour.py.)
+STATES = ("instantiated", "initializationMode", "stepComplete", "stepInProgress",
+          "stepFailed", "stepCanceled", "terminated", "error", "fatal")
+_SPEC_ROWS = """
+fmi2GetTypesPlatform          x x x x x x x x x
+fmi2GetVersion                x x x x x x x x x
+fmi2SetDebugLogging           x x x x x x x x -
+fmi2FreeInstance              x x x - x x x x -
+fmi2SetupExperiment           x - - - - - - - -
+fmi2EnterInitializationMode   x - - - - - - - -
+fmi2ExitInitializationMode    - x - - - - - - -
+fmi2Terminate                 - - x - x - - - -
+fmi2Reset                     x x x - x x x x -
+fmi2GetReal                   - 2 x - 8 7 x 7 -
+fmi2GetInteger                - 2 x - 8 7 x 7 -
+fmi2GetBoolean                - 2 x - 8 7 x 7 -
+fmi2GetString                 - 2 x - 8 7 x 7 -
+fmi2SetReal                   1 3 6 - - - - - -
+fmi2SetInteger                1 3 6 - - - - - -
+fmi2SetBoolean                1 3 6 - - - - - -
+fmi2SetString                 1 3 6 - - - - - -
+fmi2GetFMUstate               x x x - 8 7 x 7 -
+fmi2SetFMUstate               x x x - x x x x -
+fmi2FreeFMUstate              x x x - x x x x -
+fmi2SerializedFMUstateSize    x x x - x x x x -
+fmi2SerializeFMUstate         x x x - x x x x -
+fmi2DeSerializeFMUstate       x x x - x x x x -
+fmi2GetDirectionalDerivative  - x x - 8 7 x 7 -
+fmi2SetRealInputDerivatives   x x x - - - - - -
+fmi2GetRealOutputDerivatives  - - x - 8 x x 7 -
+fmi2DoStep                    - - x - - - - - -
+fmi2CancelStep                - - - x - - - - -
+fmi2GetStatus                 - - x x x - x - -
+fmi2GetRealStatus             - - x x x - x - -
+fmi2GetIntegerStatus          - - x x x - x - -
+fmi2GetBooleanStatus          - - x x x - x - -
+fmi2GetStringStatus           - - x x x - x - -
+"""
+SPEC = {}
+for _line in _SPEC_ROWS.strip().splitlines():
+    _f, *_cols = _line.split()
+    assert len(_cols) == len(STATES), _line
+    SPEC[_f] = dict(zip(STATES, _cols))
+
+# Model Exchange functions: not part of the co-simulation table, so never
+# allowed for a co-simulation instance (the binary exports them anyway).
+ME_FUNCTIONS = {
+    "fmi2EnterEventMode": [],
+    "fmi2NewDiscreteStates": ["buf"],
+    "fmi2EnterContinuousTimeMode": [],
+    "fmi2CompletedIntegratorStep": ["bool", "pint", "pint"],
+    "fmi2SetTime": ["double"],
+    "fmi2SetContinuousStates": ["dbuf", "size"],
+    "fmi2GetDerivatives": ["dbuf", "size"],
+    "fmi2GetEventIndicators": ["dbuf", "size"],
+    "fmi2GetContinuousStates": ["dbuf", "size"],
+    "fmi2GetNominalsOfContinuousStates": ["dbuf", "size"],
+}
+
+REACHABLE = ("instantiated", "initializationMode", "stepComplete", "stepFailed",
+             "terminated", "error")
+
+# fmi2StatusKind
+DO_STEP_STATUS, PENDING_STATUS, LAST_SUCCESSFUL_TIME, TERMINATED = 0, 1, 2, 3
+
+API_TYPES = ("Real", "Integer", "Boolean", "String")
+CTYPE = {"Real": c_double, "Integer": c_int, "Boolean": c_int, "String": c_char_p}
+
+
+def api_type(v):
+    return "Integer" if v.type == "Enumeration" else v.type
+
+
+# ---------------------------------------------------------- per-model recipes
+# stepFailed: parameters set in instantiated, inputs set after initialization,
+# then steps of h until fmi2Discard (at most n).
+STEP_FAILED_RECIPES = {
+    # reverse thrust of ~5000 g: V < 0 within a 1 s step → fmi2Discard
+    "PointMass": dict(params={}, inputs={"thrust[1]": -1e9}, h=1.0, n=3),
+    # integral += h·realContinuousInput overflows to inf
+    "Feedthrough": dict(params={}, inputs={"realContinuousInput": 1e300}, h=1e10, n=1),
+    # explicit Euler from a start near the largest double: one Euler update
+    # x += dt·der(x) overflows while everything before the step is finite
+    # (x0, x1, x initial exact). (From x = 1e300 the derivatives would already
+    # be ±inf before the step, which trips the serialization bug tested in
+    # test_serialized_state_with_non_finite_values_round_trips.)
+    "VanDerPol": dict(params={"x0": 0.0, "x1": 1.79e308}, inputs={}, h=0.01, n=1),
+    "Dahlquist": dict(params={"x": 1.7e308, "k": -1.0}, inputs={}, h=0.1, n=1),
+}
+# Models with no failure path at all (their initialize and doStep cannot fail
+# with fmi2Error whatever the master sets): Feedthrough, VanDerPol,
+# Dahlquist, Resource (its only failure, a missing resource file, makes
+# fmi2Instantiate return NULL, which is no state). The generic search
+# below confirms it for each and reports it.
+# error: a model failure. "exit": fmi2ExitInitializationMode fails;
+# "step": a step fails with fmi2Error.
+ERROR_RECIPES = {
+    # no trim (steady flight) exists at 1e-9 m/s: initialize() fails
+    "PointMass": dict(params={"airspeed0": 1e-9}, at="exit"),
+}
+
+COUNTS: dict[str, dict[str, int]] = {}
+UNREACHABLE: dict[str, dict[str, str]] = {}
+FATAL_SEEN: dict[str, list[str]] = {}
+_INFOS: dict[str, FmuInfo] = {}
+_RECIPES: dict[tuple[str, str], object] = {}
+
+
+def info_for(name) -> FmuInfo:
+    if name not in _INFOS:
+        path = fmu_dir() / f"{name}.fmu"
+        _INFOS[name] = FmuInfo(path, fmpy.extract(str(path)))
+    return _INFOS[name]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _report(request):
+    yield
+    tr = request.config.pluginmanager.getplugin("terminalreporter")
+    lines = ["", "call-sequence conformance: (function, state) combinations tested"]
+    for fmu in sorted(COUNTS):
+        per = COUNTS[fmu]
+        total = sum(per.values())
+        detail = ", ".join(f"{s} {per[s]}" for s in STATES if s in per)
+        lines.append(f"  {fmu}: {total} ({detail})")
+        for s, why in sorted(UNREACHABLE.get(fmu, {}).items()):
+            lines.append(f"    {s} not reached: {why}")
+    cap = request.config.pluginmanager.getplugin("capturemanager")
+    if tr is not None and cap is not None:
+        with cap.global_and_fixture_disabled():
+            for line in lines:
+                tr.write_line(line)
+    else:
+        print("\n".join(lines))
+    for info in _INFOS.values():
+        shutil.rmtree(info.unzipdir, ignore_errors=True)
+    _INFOS.clear()
+
+
+def test_there_are_fmus_to_test():
+    assert FMU_PATHS, f"no *.fmu in {fmu_dir()}: build them (fmu-export build --all)"
+
+
+# ------------------------------------------------------------------ harness
+def parse_start(v):
+    t = api_type(v)
+    s = v.start
+    if t == "Real":
+        return float(s) if s is not None else 0.0
+    if t == "Integer":
+        if s is not None:
+            return int(s)
+        return 0
+    if t == "Boolean":
+        return 1 if str(s).lower() in ("true", "1") else 0
+    return s if s is not None else ""
+
+
+class Harness:
+    """One loaded library; ``fresh()`` makes a new instance (frees the last)."""
+
+    def __init__(self, info: FmuInfo, logging_on=False):
+        self.info = info
+        self.md = info.md
+        self.cs = info.md.coSimulation
+        self.id = info.model_identifier
+        self.s = Slave(info, name=f"seq-{self.id}", instantiate=False, logging_on=logging_on)
+        self.f = self.s.fmu._functions
+        self.dll = self.s.fmu.dll
+        de = self.md.defaultExperiment
+        self.t0 = float(de.startTime) if de is not None and de.startTime is not None else 0.0
+        h = float(de.stepSize) if de is not None and de.stepSize is not None else 0.01
+        self.h = h
+        self.time = self.t0
+        self.vars = list(self.md.modelVariables)
+        self.by_type = {t: [v for v in self.vars if api_type(v) == t] for t in API_TYPES}
+        self.by_name = {v.name: v for v in self.vars}
+        self.outputs = [u.variable for u in self.md.outputs]
+        self.states = [v.derivative for v in self.vars if v.derivative is not None]
+        self.derivs = [v for v in self.vars if v.derivative is not None]
+        self.can_state = bool(self.cs.canGetAndSetFMUstate)
+        self.can_serialize = self.can_state and bool(self.cs.canSerializeFMUstate)
+        self._me = {}
+
+    # ----------------------------------------------------------- basics
+    @property
+    def c(self):
+        return self.s.component
+
+    @property
+    def messages(self):
+        return self.s.messages
+
+    def fresh(self):
+        self.free_current()
+        self.s.messages.clear()
+        self.s.instantiate()
+        self.time = self.t0
+        return self
+
+    def free_current(self):
+        if self.s.component is not None:
+            self.f["fmi2FreeInstance"](self.s.component)
+            self.s.component = None
+            self.s.fmu.component = None
+
+    def close(self):
+        self.free_current()
+        self.s.free()
+
+    def call(self, name, *args):
+        return self.f[name](self.c, *args)
+
+    def me(self, name):
+        if name not in self._me:
+            fn = getattr(self.dll, name)
+            argtypes = [c_void_p]
+            for a in ME_FUNCTIONS[name]:
+                argtypes.append({"buf": c_void_p, "bool": c_int, "pint": ctypes.POINTER(c_int),
+                                 "double": c_double, "dbuf": ctypes.POINTER(c_double),
+                                 "size": c_size_t}[a])
+            fn.argtypes = argtypes
+            fn.restype = c_int
+            self._me[name] = fn
+        return self._me[name]
+
+    def vr_array(self, vs):
+        return (c_uint * max(1, len(vs)))(*[v.valueReference for v in vs])
+
+    def val_array(self, t, values):
+        n = max(1, len(values))
+        if t == "String":
+            return (c_char_p * n)(*[str(x).encode() for x in values])
+        return (CTYPE[t] * n)(*values)
+
+    def set_vars(self, vs, values=None) -> int:
+        """Set* of variables (all of one API type)."""
+        if not vs:
+            return OK
+        t = api_type(vs[0])
+        values = [parse_start(v) for v in vs] if values is None else values
+        return self.call(f"fmi2Set{t}", self.vr_array(vs), len(vs), self.val_array(t, values))
+
+    def set_named(self, values: dict) -> int:
+        worst = OK
+        for name, x in values.items():
+            v = self.by_name[name]
+            worst = max(worst, self.set_vars([v], [x]))
+        return worst
+
+    def get_reals(self, vs):
+        vr = self.vr_array(vs)
+        val = (c_double * max(1, len(vs)))()
+        st = self.call("fmi2GetReal", vr, len(vs), val)
+        return st, list(val[: len(vs)])
+
+    def setup(self, stop=None):
+        return self.call("fmi2SetupExperiment", 0, 0.0, self.t0, int(stop is not None),
+                         float(stop or 0.0))
+
+    def step(self, h=None) -> int:
+        h = self.h if h is None else h
+        st = self.call("fmi2DoStep", self.time, h, 1)
+        if st in (OK, WARNING):
+            self.time += h
+        return st
+
+    def log(self, since=0):
+        return self.s.log_text(since)
+
+    def error_named(self, since, fname):
+        return any(st == ERROR and fname in m for st, _, m in self.messages[since:])
+
+    # ----------------------------------------------------------- drive
+    def drive(self, state):
+        """Fresh instance in ``state``; asserts every step of the way."""
+        self.fresh()
+        if state == "instantiated":
+            return
+        if state == "stepFailed":
+            r = recipe(self, "stepFailed")
+            if r is None:
+                pytest.skip(UNREACHABLE[self.id]["stepFailed"])
+            apply_step_failed(self, r)
+            return
+        if state == "error":
+            r = recipe(self, "error")
+            if r is None:
+                pytest.skip(UNREACHABLE[self.id]["error"])
+            apply_error(self, r)
+            return
+        assert self.setup() == OK, self.log()
+        assert self.call("fmi2EnterInitializationMode") == OK, self.log()
+        if state == "initializationMode":
+            return
+        assert self.call("fmi2ExitInitializationMode") == OK, self.log()
+        assert self.step() == OK, self.log()
+        if state == "stepComplete":
+            return
+        assert self.call("fmi2Terminate") == OK, self.log()
+        assert state == "terminated", state
+
+    # ----------------------------------------------------------- state signature
+    def probes(self):
+        """Side-effect-free calls whose legality distinguishes the states."""
+        vr, val = (c_uint * 1)(0), (c_double * 1)(0.0)
+        t = c_double(math.nan)
+        st_rs = self.call("fmi2GetRealStatus", LAST_SUCCESSFUL_TIME, byref(t))
+        return (
+            ("SetReal(nvr=0)", self.call("fmi2SetReal", vr, 0, val)),
+            ("GetReal(nvr=0)", self.call("fmi2GetReal", vr, 0, val)),
+            ("GetRealStatus(lastSuccessfulTime)", st_rs,
+             struct.pack("<d", t.value) if st_rs == OK else None),
+        )
+
+    def serialized(self):
+        if not self.can_serialize:
+            return None
+        p = c_void_p()
+        st = self.call("fmi2GetFMUstate", byref(p))
+        if st != OK:
+            return ("fmi2GetFMUstate", st)
+        size = c_size_t(0)
+        st = self.call("fmi2SerializedFMUstateSize", p, byref(size))
+        buf = ctypes.create_string_buffer(max(1, size.value))
+        st2 = self.call("fmi2SerializeFMUstate", p, buf, size.value)
+        self.call("fmi2FreeFMUstate", byref(p))
+        if st != OK or st2 != OK:
+            return ("serialize", st, st2)
+        return buf.raw[: size.value]
+
+    def all_reals(self):
+        st, vals = self.get_reals(self.by_type["Real"])
+        return st, struct.pack(f"<{len(vals)}d", *vals) if st == OK else None
+
+    def signature(self, after=False):
+        """Before a call: probes, then serialization; after: the reverse, so
+        that the probes' own effects (a refresh of the outputs) cancel out."""
+        if after:
+            ser = self.serialized()
+            reals = self.all_reals()
+            return (self.probes(), ser, reals)
+        pr = self.probes()
+        reals = self.all_reals()
+        ser = self.serialized()
+        return (pr, ser, reals)
+
+
+def diff_signature(a, b):
+    out = []
+    if a[0] != b[0]:
+        out.append(f"probe results {a[0]} → {b[0]}")
+    if a[1] != b[1]:
+        out.append("serialized FMU state differs")
+    if a[2] != b[2]:
+        out.append(f"Real values differ (GetReal status {a[2][0]} → {b[2][0]})")
+    return "; ".join(out)
+
+
+# ----------------------------------------------------------- recipes
+def apply_step_failed(hx: Harness, r) -> None:
+    assert hx.set_named(r["params"]) == OK, hx.log()
+    assert hx.setup() == OK, hx.log()
+    assert hx.call("fmi2EnterInitializationMode") == OK, hx.log()
+    assert hx.call("fmi2ExitInitializationMode") == OK, hx.log()
+    assert hx.set_named(r["inputs"]) == OK, hx.log()
+    for _ in range(r["n"]):
+        st = hx.step(r["h"])
+        if st == DISCARD:
+            return
+        assert st == OK, f"recipe {r}: step returned {st}\n{hx.log()}"
+    raise AssertionError(f"recipe {r} did not lead to fmi2Discard\n{hx.log()}")
+
+
+def apply_error(hx: Harness, r) -> None:
+    assert hx.set_named(r["params"]) == OK, hx.log()
+    assert hx.setup() == OK, hx.log()
+    assert hx.call("fmi2EnterInitializationMode") == OK, hx.log()
+    st = hx.call("fmi2ExitInitializationMode")
+    if r["at"] == "exit":
+        assert st == ERROR, f"recipe {r}: fmi2ExitInitializationMode returned {st}\n{hx.log()}"
+        return
+    assert st == OK, hx.log()
+    assert hx.set_named(r.get("inputs", {})) == OK, hx.log()
+    for _ in range(r.get("n", 1)):
+        st = hx.step(r.get("h", hx.h))
+        if st == ERROR:
+            return
+        assert st == OK, f"recipe {r}: step returned {st}\n{hx.log()}"
+    raise AssertionError(f"recipe {r} did not lead to a model error\n{hx.log()}")
+
+
+def _candidates(v):
+    """Extreme but settable values for a numeric variable."""
+    lo = float(v.min) if v.min is not None else -math.inf
+    hi = float(v.max) if v.max is not None else math.inf
+    if api_type(v) == "Integer":
+        if v.type == "Enumeration":
+            return []
+        raw = [0, -1, 2**31 - 1, -(2**31)]
+    else:
+        raw = [0.0, -1.0, 1e-9, -1e9, 1e9, 1e300, -1e300]
+    out = [x for x in raw if lo <= x <= hi]
+    out += [x for x in (lo, hi) if math.isfinite(x) and x not in out]
+    return out
+
+
+def _search(hx: Harness, want: str, budget_s=4.0):
+    """Bounded generic search for a stepFailed or error recipe."""
+    t_end = _time.monotonic() + budget_s
+    # everything settable before initialization (footnote 1) but the inputs:
+    # parameters and start values of states
+    params = [v for v in hx.vars if footnote_settable(v, "1") and v.causality != "input"
+              and api_type(v) in ("Real", "Integer")]
+    inputs = [v for v in hx.vars if v.causality == "input" and api_type(v) in ("Real", "Integer")]
+    tries = []
+    for v in inputs:
+        for x in _candidates(v):
+            for h in (1.0, 100.0):
+                tries.append(dict(params={}, inputs={v.name: x}, h=h, n=1))
+    for v in params:
+        for x in _candidates(v):
+            tries.append(dict(params={v.name: x}, inputs={}, h=1.0, n=1))
+    if want == "error":  # params first: exit-initialization failures are the usual kind
+        tries = [t for t in tries if t["params"]] + [t for t in tries if not t["params"]]
+    for r in tries:
+        if _time.monotonic() > t_end:
+            return None, "search budget exhausted"
+        hx.fresh()
+        if hx.set_named(r["params"]) != OK:
+            continue
+        hx.setup()
+        if hx.call("fmi2EnterInitializationMode") != OK:
+            continue
+        st = hx.call("fmi2ExitInitializationMode")
+        if st == FATAL:
+            FATAL_SEEN.setdefault(hx.id, []).append(f"exit init with {r}: {hx.log()}")
+            continue
+        if st == ERROR:
+            if want == "error":
+                return dict(params=r["params"], at="exit"), None
+            continue
+        if st != OK or hx.set_named(r["inputs"]) != OK:
+            continue
+        st = hx.step(r["h"])
+        if st == FATAL:
+            FATAL_SEEN.setdefault(hx.id, []).append(f"step with {r}: {hx.log()}")
+        elif st == DISCARD and want == "stepFailed":
+            return r, None
+        elif st == ERROR and want == "error" and hx.error_named(0, "fmi2DoStep"):
+            return dict(r, at="step"), None
+    return None, f"no recipe in STEP_FAILED_RECIPES/ERROR_RECIPES and the generic search " \
+                 f"({len(tries)} candidates: extreme inputs/parameters, steps of 1 s and 100 s) " \
+                 f"found none"
+
+
+def recipe(hx: Harness, state):
+    key = (hx.id, state)
+    if key not in _RECIPES:
+        table = STEP_FAILED_RECIPES if state == "stepFailed" else ERROR_RECIPES
+        r, why = table.get(hx.id), None
+        if r is None:
+            r, why = _search(hx, state)
+        _RECIPES[key] = r
+        if r is None:
+            UNREACHABLE.setdefault(hx.id, {})[state] = why
+        hx.fresh()
+    return _RECIPES[key]
+
+
+@pytest.fixture
+def harness(request):
+    made = []
+
+    def make(name, **kw):
+        hx = Harness(info_for(name), **kw)
+        made.append(hx)
+        return hx
+
+    yield make
+    for hx in made:
+        hx.close()
+
+
+# ------------------------------------------------------------------ the calls
+class Call:
+    """One function (or one variant of its arguments) to call in a state."""
+
+    def __init__(self, fname, label, run, legal, ok=(OK, WARNING), refusal=False, prep=None):
+        self.fname, self.label, self.run, self.legal = fname, label, run, legal
+        self.ok, self.refusal, self.prep = ok, refusal, prep
+
+
+def footnote_settable(v, note):
+    """The standard's footnotes 1, 3, 6 (see the table above). fmpy reports
+    inputs with initial "exact" (FMI 2.0 gives inputs no initial); the
+    standard's masters set inputs in instantiated too, so they count here."""
+    if v.variability == "constant":
+        return False
+    if note == "1":
+        return v.initial in ("exact", "approx")
+    if note == "3":
+        return v.initial == "exact" or v.causality == "input"
+    if note == "6":
+        return v.causality == "input" or (v.causality == "parameter"
+                                          and v.variability == "tunable")
+    raise ValueError(note)
+
+
+def footnote2_gettable(hx, v):
+    return (v.causality == "output" or v in hx.states
+            or (bool(hx.md.derivatives) and v in hx.derivs))
+
+
+def allowed(fname, state):
+    return SPEC[fname][state] != "-"
+
+
+def calls_for(hx: Harness, state) -> list[Call]:
+    calls: list[Call] = []
+
+    def add(fname, run, label="", **kw):
+        kw.setdefault("legal", allowed(fname, state))
+        calls.append(Call(fname, label, run, **kw))
+
+    add("fmi2SetDebugLogging", lambda: hx.call("fmi2SetDebugLogging", 1, 0, None))
+    add("fmi2SetupExperiment", lambda: hx.call("fmi2SetupExperiment", 0, 0.0, hx.t0, 0, 0.0))
+    for f in ("fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+              "fmi2Reset", "fmi2CancelStep"):
+        add(f, lambda f=f: hx.call(f))
+
+    # Get*: footnote 2 in initializationMode, else every variable of the type
+    for t in API_TYPES:
+        vs = hx.by_type[t]
+        if SPEC[f"fmi2Get{t}"][state] == "2":
+            vs = [v for v in vs if footnote2_gettable(hx, v)]
+
+        def get(vs=vs, t=t):
+            val = (CTYPE[t] * max(1, len(vs)))()
+            return hx.call(f"fmi2Get{t}", hx.vr_array(vs), len(vs), val)
+        add(f"fmi2Get{t}", get, label=f"[{len(vs)} vars]")
+
+    # Set*: nvr = 0 (pure state legality), the footnote's variables, and one
+    # variable of every kind the footnote excludes (refused in any state)
+    for t in API_TYPES:
+        fname = f"fmi2Set{t}"
+        col = SPEC[fname][state]
+        every = hx.by_type[t]
+        add(fname, lambda fname=fname, t=t: hx.call(fname, (c_uint * 1)(0), 0,
+                                                      hx.val_array(t, [])), label="[nvr=0]")
+        if col in ("1", "3", "6"):
+            good = [v for v in every if footnote_settable(v, col)]
+            bad, kinds = [], set()
+            for v in every:
+                k = (v.causality, v.variability, v.initial)
+                if not footnote_settable(v, col) and k not in kinds:
+                    kinds.add(k)
+                    bad.append(v)
+        else:
+            good = [v for v in every if footnote_settable(v, "6")] or every[:1]
+            bad = []
+        if good:
+            add(fname, lambda vs=good: hx.set_vars(vs), label=f"[{len(good)} vars]")
+        for v in bad:
+            add(fname, lambda v=v: hx.set_vars([v]), legal=False,
+                label=f"[{v.name}: {v.causality}/{v.variability}/{v.initial}]")
+
+    # FMU state: prepared (fmi2GetFMUstate, allowed in every reachable state)
+    refuse_state = not hx.can_state
+    refuse_ser = not hx.can_serialize
+
+    def prep_state():
+        p = c_void_p()
+        if hx.can_state:
+            assert hx.call("fmi2GetFMUstate", byref(p)) == OK, hx.log()
+        ctx = {"p": p, "bytes": b"", "size": 0}
+        if hx.can_serialize:
+            size = c_size_t()
+            assert hx.call("fmi2SerializedFMUstateSize", p, byref(size)) == OK, hx.log()
+            buf = ctypes.create_string_buffer(max(1, size.value))
+            assert hx.call("fmi2SerializeFMUstate", p, buf, size.value) == OK, hx.log()
+            ctx["bytes"], ctx["size"] = buf.raw[: size.value], size.value
+        return ctx
+
+    def get_state(ctx):
+        p = c_void_p()
+        st = hx.call("fmi2GetFMUstate", byref(p))
+        if p.value:
+            hx.call("fmi2FreeFMUstate", byref(p))
+        return st
+
+    def ser_size(ctx):
+        size = c_size_t()
+        return hx.call("fmi2SerializedFMUstateSize", ctx["p"], byref(size))
+
+    def serialize(ctx):
+        buf = ctypes.create_string_buffer(max(1, ctx["size"]))
+        return hx.call("fmi2SerializeFMUstate", ctx["p"], buf, ctx["size"])
+
+    def deserialize(ctx):
+        q = c_void_p()
+        b = ctypes.create_string_buffer(ctx["bytes"], max(1, ctx["size"]))
+        st = hx.call("fmi2DeSerializeFMUstate", b, ctx["size"], byref(q))
+        if q.value:
+            hx.call("fmi2FreeFMUstate", byref(q))
+        return st
+
+    add("fmi2GetFMUstate", get_state, prep=prep_state, refusal=refuse_state)
+    add("fmi2SetFMUstate", lambda ctx: hx.call("fmi2SetFMUstate", ctx["p"]), prep=prep_state,
+        refusal=refuse_state)
+    add("fmi2FreeFMUstate", lambda ctx: hx.call("fmi2FreeFMUstate", byref(ctx["p"])),
+        prep=prep_state, refusal=refuse_state)
+    add("fmi2SerializedFMUstateSize", ser_size, prep=prep_state, refusal=refuse_ser)
+    add("fmi2SerializeFMUstate", serialize, prep=prep_state, refusal=refuse_ser)
+    add("fmi2DeSerializeFMUstate", deserialize, prep=prep_state, refusal=refuse_ser)
+
+    # derivatives
+    reals_in = [v for v in hx.by_type["Real"] if v.causality == "input"]
+    knowns = reals_in or [v for v in hx.states if api_type(v) == "Real"]
+    unknowns = [v for v in hx.outputs if api_type(v) == "Real"]
+
+    def dir_der():
+        dv = (c_double * max(1, len(knowns)))(*([1.0] * len(knowns)))
+        out = (c_double * max(1, len(unknowns)))()
+        return hx.call("fmi2GetDirectionalDerivative", hx.vr_array(unknowns), len(unknowns),
+                       hx.vr_array(knowns), len(knowns), dv, out)
+    add("fmi2GetDirectionalDerivative", dir_der,
+        refusal=not hx.cs.providesDirectionalDerivative)
+
+    def in_der():
+        vs = reals_in[:1]
+        return hx.call("fmi2SetRealInputDerivatives", hx.vr_array(vs), len(vs),
+                       (c_int * 1)(1), (c_double * 1)(0.0))
+    add("fmi2SetRealInputDerivatives", in_der, refusal=not hx.cs.canInterpolateInputs)
+
+    def out_der():
+        vs = unknowns[:1]
+        return hx.call("fmi2GetRealOutputDerivatives", hx.vr_array(vs), len(vs),
+                       (c_int * 1)(1), (c_double * 1)())
+    add("fmi2GetRealOutputDerivatives", out_der,
+        refusal=not (hx.cs.maxOutputDerivativeOrder or 0) >= 1)
+
+    add("fmi2DoStep", lambda: hx.call("fmi2DoStep", hx.time, hx.h, 1))
+
+    # status inquiries: fmi2Discard is the standard's answer to "no such status"
+    st_ok = (OK, WARNING, DISCARD)
+
+    def status(fname, kind, ctype):
+        v = ctype()
+        return hx.call(fname, kind, byref(v))
+    add("fmi2GetStatus", lambda: status("fmi2GetStatus", DO_STEP_STATUS, c_int), ok=st_ok)
+    add("fmi2GetRealStatus", lambda: status("fmi2GetRealStatus", LAST_SUCCESSFUL_TIME, c_double))
+    add("fmi2GetIntegerStatus", lambda: status("fmi2GetIntegerStatus", DO_STEP_STATUS, c_int),
+        ok=st_ok)
+    add("fmi2GetBooleanStatus", lambda: status("fmi2GetBooleanStatus", TERMINATED, c_int))
+    add("fmi2GetStringStatus", lambda: status("fmi2GetStringStatus", PENDING_STATUS, c_char_p),
+        ok=st_ok)
+
+    # Model Exchange functions: never allowed on a co-simulation instance
+    for name, args in ME_FUNCTIONS.items():
+        def me_call(name=name, args=args):
+            vals = []
+            for a in args:
+                vals.append({"buf": ctypes.cast(ctypes.create_string_buffer(64), c_void_p),
+                             "bool": 1, "pint": ctypes.pointer(c_int(0)), "double": hx.time,
+                             "dbuf": (c_double * 1)(0.0), "size": 0}[a])
+            return hx.me(name)(hx.c, *vals)
+        calls.append(Call(name, "", me_call, legal=False))
+
+    # fmi2FreeInstance last: it ends the instance (void, nothing to assert
+    # but that it doesn't crash and that a new instance works afterwards)
+    calls.append(Call("fmi2FreeInstance", "", None, legal=allowed("fmi2FreeInstance", state)))
+    return calls
+
+
+@pytest.mark.parametrize("state", REACHABLE)
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_every_function_in_every_state(harness, fmu, state):
+    hx = harness(fmu)
+    problems = []
+    n_tested = 0
+    for call in calls_for(hx, state):
+        name = call.fname + call.label
+        hx.drive(state)
+        if call.fname == "fmi2FreeInstance":
+            # allowed in every reachable state; no status to check
+            hx.f["fmi2FreeInstance"](hx.c)
+            hx.s.component = None
+            hx.fresh()
+            if hx.setup() != OK:
+                problems.append(f"{name}: a new instance after fmi2FreeInstance failed")
+            n_tested += 1
+            continue
+        ctx = call.prep() if call.prep else None
+        before = hx.signature()
+        n = len(hx.messages)
+        st = call.run(ctx) if call.prep else call.run()
+        log = hx.log(n)
+        n_tested += 1
+        if call.legal and not call.refusal:
+            if st not in call.ok:
+                problems.append(f"{name} is allowed in {state} (FMI 2.0 §4.2.4) but returned "
+                                f"{st}; log: {log}")
+            continue
+        what = "unsupported capability" if call.legal else "illegal call"
+        if st != ERROR:
+            problems.append(f"{name} ({what} in {state}) returned {st}, expected fmi2Error (3)")
+            continue
+        if not hx.error_named(n, call.fname):
+            problems.append(f"{name} ({what} in {state}): no fmi2Error message naming "
+                            f"{call.fname} was logged; log: {log!r}")
+        d = diff_signature(before, hx.signature(after=True))
+        if d:
+            problems.append(f"{name} ({what} in {state}) was refused but changed the "
+                            f"instance: {d}")
+    # the two functions without an instance
+    for fname, want in (("fmi2GetTypesPlatform", b"default"), ("fmi2GetVersion", b"2.0")):
+        got = hx.f[fname]()
+        n_tested += 1
+        if got != want:
+            problems.append(f"{fname}() returned {got!r} in {state}, expected {want!r}")
+    COUNTS.setdefault(fmu, {})[state] = n_tested
+    assert not problems, f"{fmu}, state {state}: {len(problems)} of {n_tested} " \
+                         f"combinations fail:\n  " + "\n  ".join(problems)
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_fatal_is_not_reachable_from_outside(harness, fmu):
+    """fatal: only a panic inside the FMU (a model bug) leads there; nothing a
+    master does may. The recipe searches of the other tests (extreme inputs
+    and parameters) must never have produced fmi2Fatal."""
+    hx = harness(fmu)
+    recipe(hx, "stepFailed")
+    recipe(hx, "error")
+    assert not FATAL_SEEN.get(hx.id), "\n".join(FATAL_SEEN[hx.id])
+    COUNTS.setdefault(fmu, {})["fatal"] = 0
+    UNREACHABLE.setdefault(hx.id, {})["fatal"] = \
+        "cannot be provoked from outside without a model bug (only a caught panic leads there)"
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_step_in_progress_and_canceled_are_never_entered(harness, fmu):
+    """fmi2DoStep is synchronous: it never returns fmi2Pending, so neither
+    stepInProgress nor stepCanceled is ever entered, and fmi2CancelStep is
+    refused (stepInProgress is its only state) at every point of a run."""
+    hx = harness(fmu)
+    hx.drive("stepComplete")
+    for i in range(5):
+        n = len(hx.messages)
+        st = hx.call("fmi2CancelStep")
+        assert st == ERROR and hx.error_named(n, "fmi2CancelStep"), (st, hx.log(n))
+        st = hx.step()
+        assert st == OK, f"doStep returned {st} (never fmi2Pending)\n{hx.log()}"
+        v = c_int(-1)
+        st = hx.call("fmi2GetStatus", PENDING_STATUS, byref(v))
+        assert st in (DISCARD, ERROR) or (st == OK and v.value != 5), \
+            f"fmi2GetStatus(fmi2PendingStatus) = {st}, value {v.value}: claims a pending step"
+    UNREACHABLE.setdefault(hx.id, {})["stepInProgress/stepCanceled"] = \
+        "never entered: fmi2DoStep is synchronous (fmi2CancelStep refused everywhere)"
+
+
+# ------------------------------------------------------- argument edge cases
+def expect_refused(hx, st, since, *needles, unchanged=None):
+    log = hx.log(since)
+    assert st == ERROR, f"expected fmi2Error (3), got {st}\n{log}"
+    errors = [m for s, _, m in hx.messages[since:] if s == ERROR]
+    assert errors, f"no fmi2Error message logged\n{log}"
+    missing = [x for x in needles if not any(x.lower() in m.lower() for m in errors)]
+    assert not missing, f"no error message mentions {missing}\n{log}"
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_null_component_is_refused_by_every_function(harness, fmu):
+    hx = harness(fmu)
+    hx.drive("stepComplete")
+    real = hx.c
+    hx.s.component = None
+    c_arr, d_arr = (c_uint * 1)(0), (c_double * 1)(0.0)
+    p = c_void_p()
+    size = c_size_t()
+    v_i, v_d = c_int(), c_double()
+    calls = {
+        "fmi2SetDebugLogging": (1, 0, None),
+        "fmi2SetupExperiment": (0, 0.0, 0.0, 0, 0.0),
+        "fmi2EnterInitializationMode": (), "fmi2ExitInitializationMode": (),
+        "fmi2Terminate": (), "fmi2Reset": (), "fmi2CancelStep": (),
+        "fmi2GetReal": (c_arr, 1, d_arr), "fmi2SetReal": (c_arr, 1, d_arr),
+        "fmi2GetInteger": (c_arr, 1, (c_int * 1)()), "fmi2SetInteger": (c_arr, 1, (c_int * 1)()),
+        "fmi2GetBoolean": (c_arr, 1, (c_int * 1)()), "fmi2SetBoolean": (c_arr, 1, (c_int * 1)()),
+        "fmi2GetString": (c_arr, 1, (c_char_p * 1)()),
+        "fmi2SetString": (c_arr, 1, (c_char_p * 1)(b"")),
+        "fmi2GetFMUstate": (byref(p),), "fmi2SetFMUstate": (p,), "fmi2FreeFMUstate": (byref(p),),
+        "fmi2SerializedFMUstateSize": (p, byref(size)),
+        "fmi2SerializeFMUstate": (p, ctypes.create_string_buffer(8), 8),
+        "fmi2DeSerializeFMUstate": (ctypes.create_string_buffer(8), 8, byref(p)),
+        "fmi2GetDirectionalDerivative": (c_arr, 0, c_arr, 0, d_arr, d_arr),
+        "fmi2SetRealInputDerivatives": (c_arr, 0, (c_int * 1)(1), d_arr),
+        "fmi2GetRealOutputDerivatives": (c_arr, 0, (c_int * 1)(1), d_arr),
+        "fmi2DoStep": (0.0, 0.01, 1),
+        "fmi2GetStatus": (0, byref(v_i)), "fmi2GetRealStatus": (2, byref(v_d)),
+        "fmi2GetIntegerStatus": (0, byref(v_i)), "fmi2GetBooleanStatus": (3, byref(v_i)),
+        "fmi2GetStringStatus": (1, byref(c_char_p())),
+    }
+    assert set(calls) | {"fmi2FreeInstance", "fmi2Instantiate", "fmi2GetTypesPlatform",
+                         "fmi2GetVersion"} == set(hx.f), set(hx.f) ^ set(calls)
+    bad = {f: hx.f[f](None, *a) for f, a in calls.items()}
+    for name, args in ME_FUNCTIONS.items():
+        vals = [{"buf": None, "bool": 0, "pint": None, "double": 0.0, "dbuf": None,
+                 "size": 0}[a] for a in args]
+        bad[name] = hx.me(name)(None, *vals)
+    hx.f["fmi2FreeInstance"](None)  # must not crash
+    wrong = {f: s for f, s in bad.items() if s != ERROR}
+    assert not wrong, f"NULL component not refused with fmi2Error: {wrong}"
+    hx.s.component = real
+    assert hx.step() == OK, hx.log()  # the real instance is untouched
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_null_arrays_and_nvr_zero(harness, fmu):
+    hx = harness(fmu)
+    hx.drive("stepComplete")
+    for t in API_TYPES:
+        vs = hx.by_type[t]
+        for fname in (f"fmi2Get{t}", f"fmi2Set{t}"):
+            # nvr = 0: OK with NULL arrays and with real ones
+            st = hx.call(fname, None, 0, None)
+            assert st == OK, f"{fname}(NULL, 0, NULL) = {st}\n{hx.log()}"
+            st = hx.call(fname, (c_uint * 1)(0), 0, hx.val_array(t, [parse_start(vs[0])]
+                                                                  if vs else []))
+            assert st == OK, f"{fname}(vr, 0, value) = {st}\n{hx.log()}"
+            if not vs:
+                continue
+            settable = [v for v in vs if footnote_settable(v, "6")]
+            pick = (settable or vs)[:1] if fname.startswith("fmi2Set") else vs[:1]
+            before = hx.signature()
+            n = len(hx.messages)
+            st = hx.call(fname, hx.vr_array(pick), 1, None)
+            expect_refused(hx, st, n, fname, "NULL")
+            n = len(hx.messages)
+            st = hx.call(fname, None, 1, hx.val_array(t, [parse_start(pick[0])]))
+            expect_refused(hx, st, n, fname, "NULL")
+            d = diff_signature(before, hx.signature(after=True))
+            assert not d, f"{fname} with a NULL array changed the instance: {d}"
+    assert hx.step() == OK, hx.log()
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_unknown_and_wrong_type_value_references(harness, fmu):
+    hx = harness(fmu)
+    hx.drive("stepComplete")
+    used = {t: {v.valueReference for v in hx.by_type[t]} for t in API_TYPES}
+    everything = set().union(*used.values())
+    checked = 0
+    for t in API_TYPES:
+        unknown = max(everything | {0}) + 1000
+        wrong = sorted(everything - used[t])[:1]
+        for vr in [unknown] + wrong:
+            for fname in (f"fmi2Get{t}", f"fmi2Set{t}"):
+                before = hx.signature()
+                n = len(hx.messages)
+                val = hx.val_array(t, [{"Real": 0.0, "Integer": 0, "Boolean": 0,
+                                        "String": ""}[t]])
+                st = hx.call(fname, (c_uint * 1)(vr), 1, val)
+                expect_refused(hx, st, n, fname, str(vr))
+                d = diff_signature(before, hx.signature(after=True))
+                assert not d, f"{fname}(vr {vr}) refused but changed the instance: {d}"
+                checked += 1
+    assert checked >= 8
+    assert hx.step() == OK, hx.log()
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_setting_a_constant_is_refused_in_every_state(harness, fmu):
+    hx = harness(fmu)
+    consts = [v for v in hx.vars if v.variability == "constant"]
+    if not consts:
+        pytest.skip(f"{fmu} has no constant")
+    for state in ("instantiated", "initializationMode", "stepComplete"):
+        hx.drive(state)
+        for v in consts:
+            before = hx.signature()
+            n = len(hx.messages)
+            st = hx.set_vars([v])
+            expect_refused(hx, st, n, f"fmi2Set{api_type(v)}", v.name)
+            d = diff_signature(before, hx.signature(after=True))
+            assert not d, f"setting constant {v.name} in {state} changed the instance: {d}"
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_fixed_parameter_after_initialization_and_tunable_between_steps(harness, fmu):
+    hx = harness(fmu)
+    hx.drive("stepComplete")
+    fixed = [v for v in hx.vars if v.causality == "parameter" and v.variability == "fixed"]
+    tunable = [v for v in hx.vars if v.causality == "parameter" and v.variability == "tunable"]
+    if not fixed and not tunable:
+        pytest.skip(f"{fmu} has no parameters")
+    for v in fixed:
+        before = hx.signature()
+        n = len(hx.messages)
+        st = hx.set_vars([v])
+        expect_refused(hx, st, n, f"fmi2Set{api_type(v)}", v.name)
+        d = diff_signature(before, hx.signature(after=True))
+        assert not d, f"refused set of fixed parameter {v.name} changed the instance: {d}"
+    assert hx.step() == OK, hx.log()
+    for v in tunable:
+        t = api_type(v)
+        x = parse_start(v)
+        if t == "Real":
+            cand = [x * 1.01 + 0.01, x * 0.99 - 0.01]
+            lo = float(v.min) if v.min is not None else -math.inf
+            hi = float(v.max) if v.max is not None else math.inf
+            x = next((c for c in cand if lo <= c <= hi), x)
+        assert hx.set_vars([v], [x]) == OK, f"tunable {v.name} between steps\n{hx.log()}"
+        if t == "Real":
+            st, got = hx.get_reals([v])
+            assert st == OK and got == [x], (v.name, x, got)
+        assert hx.step() == OK, hx.log()
+
+
+def run_record(hx, n_steps):
+    """Initialize, step n times, return every Real value after each step."""
+    assert hx.setup() == OK, hx.log()
+    assert hx.call("fmi2EnterInitializationMode") == OK, hx.log()
+    assert hx.call("fmi2ExitInitializationMode") == OK, hx.log()
+    reals = hx.by_type["Real"]
+    rows = []
+    for _ in range(n_steps):
+        assert hx.step() == OK, hx.log()
+        st, vals = hx.get_reals(reals)
+        assert st == OK, hx.log()
+        rows.append(struct.pack(f"<{len(vals)}d", *vals))
+    return rows
+
+
+def tamper(hx):
+    """Changes every input and tunable parameter (between steps) and steps."""
+    changed = 0
+    for v in hx.vars:
+        if not footnote_settable(v, "6"):
+            continue
+        t = api_type(v)
+        if t == "Real":
+            x = parse_start(v) + 1.0
+            if v.max is not None and x > float(v.max):
+                x = float(v.min) if v.min is not None else parse_start(v) - 1.0
+        elif t == "Integer":
+            if v.type == "Enumeration":
+                continue
+            x = parse_start(v) + 1
+            if v.max is not None and x > int(v.max):
+                continue
+        elif t == "Boolean":
+            x = 1 - parse_start(v)
+        else:
+            x = parse_start(v) + "-changed"
+        assert hx.set_vars([v], [x]) == OK, f"{v.name} = {x}\n{hx.log()}"
+        changed += 1
+    assert hx.step() == OK, hx.log()
+    return changed
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_reset_then_a_second_run_equals_the_first(harness, fmu):
+    """A full run (the default experiment, at most 200 steps), fmi2Reset from
+    terminated and from stepComplete after changing every input and tunable
+    parameter, and a second full run: bit-identical to the first and to a
+    fresh instance's."""
+    hx = harness(fmu)
+    de = hx.md.defaultExperiment
+    stop = float(de.stopTime) if de is not None and de.stopTime is not None else hx.t0 + 1.0
+    n = max(1, min(200, int(round((stop - hx.t0) / hx.h))))
+    hx.fresh()
+    first = run_record(hx, n)
+    tamper(hx)
+    assert hx.call("fmi2Terminate") == OK, hx.log()
+    assert hx.call("fmi2Reset") == OK, hx.log()
+    hx.time = hx.t0
+    second = run_record(hx, n)
+    assert second == first, "the run after fmi2Terminate + fmi2Reset differs from the first run"
+    tamper(hx)
+    assert hx.call("fmi2Reset") == OK, hx.log()  # from stepComplete
+    hx.time = hx.t0
+    third = run_record(hx, n)
+    assert third == first, "the run after fmi2Reset from stepComplete differs from the first"
+    assert hx.call("fmi2Terminate") == OK, hx.log()
+    # and from the failure states, where the model was driven somewhere odd
+    for state in ("stepFailed", "error"):
+        if recipe(hx, state) is None:
+            continue
+        hx.drive(state)
+        assert hx.call("fmi2Reset") == OK, f"fmi2Reset in {state}\n{hx.log()}"
+        hx.time = hx.t0
+        again = run_record(hx, n)
+        assert again == first, f"the run after fmi2Reset in {state} differs from the first run"
+    other = Harness(hx.info).fresh()
+    try:
+        assert run_record(other, n) == first, "a fresh instance differs from the first run"
+    finally:
+        other.close()
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_do_step_timing_errors(harness, fmu):
+    hx = harness(fmu)
+    hx.drive("stepComplete")
+    t = hx.time
+    for bad_t in (t + 0.5 * hx.h, t + hx.h, t - hx.h, hx.t0 + 1000.0):
+        before = hx.signature()
+        n = len(hx.messages)
+        st = hx.call("fmi2DoStep", bad_t, hx.h, 1)
+        expect_refused(hx, st, n, "fmi2DoStep", "currentCommunicationPoint")
+        d = diff_signature(before, hx.signature(after=True))
+        assert not d, f"refused doStep at {bad_t} changed the instance: {d}"
+    for bad_h in (0.0, -hx.h, -0.0, math.nan, math.inf):
+        before = hx.signature()
+        n = len(hx.messages)
+        st = hx.call("fmi2DoStep", t, bad_h, 1)
+        expect_refused(hx, st, n, "fmi2DoStep", "communicationStepSize")
+        d = diff_signature(before, hx.signature(after=True))
+        assert not d, f"refused doStep with h = {bad_h} changed the instance: {d}"
+    assert hx.step() == OK, hx.log()
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_step_past_stop_time(harness, fmu):
+    hx = harness(fmu)
+    hx.fresh()
+    stop = hx.t0 + 5 * hx.h
+    assert hx.setup(stop=stop) == OK, hx.log()
+    assert hx.call("fmi2EnterInitializationMode") == OK, hx.log()
+    assert hx.call("fmi2ExitInitializationMode") == OK, hx.log()
+    # a step straddling the stop time
+    for _ in range(4):
+        assert hx.step() == OK, hx.log()
+    n = len(hx.messages)
+    st = hx.call("fmi2DoStep", hx.time, 2 * hx.h, 1)
+    expect_refused(hx, st, n, "fmi2DoStep", "stopTime")
+    assert hx.step() == OK, hx.log()  # up to exactly the stop time is fine
+    before = hx.signature()
+    n = len(hx.messages)
+    st = hx.call("fmi2DoStep", hx.time, hx.h, 1)
+    expect_refused(hx, st, n, "fmi2DoStep", "stopTime")
+    d = diff_signature(before, hx.signature(after=True))
+    assert not d, f"refused step past stopTime changed the instance: {d}"
+    t = c_double()
+    assert hx.call("fmi2GetRealStatus", LAST_SUCCESSFUL_TIME, byref(t)) == OK
+    assert abs(t.value - stop) <= 1e-12 * max(1.0, abs(stop)), (t.value, stop)
+    assert hx.call("fmi2Terminate") == OK, hx.log()
+
+
+@pytest.mark.parametrize("fmu", FMU_NAMES)
+def test_serialized_state_with_non_finite_values_round_trips(harness, fmu):
+    """What fmi2SerializeFMUstate wrote, fmi2DeSerializeFMUstate must read
+    back (FMI 2.0 §2.1.8), in any state where both are allowed — also when a
+    computed variable (an output, a local, a state derivative) holds ±inf or
+    NaN, as it legitimately does right before a step is discarded or after a
+    model failure. Provoked generically: every variable settable in
+    instantiated (footnote 1) set to ±1e300, then initialization and a step."""
+    hx = harness(fmu)
+    if not hx.can_serialize:
+        pytest.skip(f"{fmu}: canSerializeFMUstate is false")
+    reals = hx.by_type["Real"]
+    for sign in (1.0, -1.0):
+        hx.fresh()
+        for v in reals:
+            if footnote_settable(v, "1") and v.causality != "independent":
+                hx.set_vars([v], [sign * 1e300])  # refused (min/max) ones stay
+        hx.setup()
+        hx.call("fmi2EnterInitializationMode")
+        hx.call("fmi2ExitInitializationMode")
+        for _ in range(2):
+            st, vals = hx.get_reals(reals)
+            bad = [v.name for v, x in zip(reals, vals) if not math.isfinite(x)]
+            if st == OK and bad:
+                break
+            hx.step()
+        else:
+            continue
+        p = c_void_p()
+        assert hx.call("fmi2GetFMUstate", byref(p)) == OK, hx.log()
+        size = c_size_t()
+        assert hx.call("fmi2SerializedFMUstateSize", p, byref(size)) == OK, hx.log()
+        buf = ctypes.create_string_buffer(size.value)
+        assert hx.call("fmi2SerializeFMUstate", p, buf, size.value) == OK, hx.log()
+        q = c_void_p()
+        n = len(hx.messages)
+        st = hx.call("fmi2DeSerializeFMUstate", buf, size.value, byref(q))
+        assert st == OK, (f"{fmu}: its own serialized state (non-finite {bad[:4]}) is rejected "
+                          f"by fmi2DeSerializeFMUstate: {st}\n{hx.log(n)}")
+        assert hx.call("fmi2SetFMUstate", q) == OK, hx.log()
+        hx.call("fmi2FreeFMUstate", byref(q))
+        hx.call("fmi2FreeFMUstate", byref(p))
+        return
+    pytest.skip(f"{fmu}: no non-finite value could be provoked (±1e300 everywhere)")
