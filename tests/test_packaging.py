@@ -14,7 +14,7 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
-from conftest import REPO, fmu_path
+from conftest import REPO, fmu_dir, fmu_path
 
 
 def fmu_export() -> pathlib.Path:
@@ -54,12 +54,20 @@ def test_archive_layout_and_documentation():
             assert v.unit in row.group(1), (v.name, v.unit, row.group(1))
 
 
-def test_binary_needs_no_glibc_newer_than_2_17(tmp_path):
+def every_fmu():
+    fmus = sorted(fmu_dir().glob("*.fmu"))
+    assert fmus, f"no FMUs in {fmu_dir()}"
+    return fmus
+
+
+@pytest.mark.parametrize("fmu", every_fmu(), ids=lambda p: p.stem)
+def test_binary_needs_no_glibc_newer_than_2_17(tmp_path, fmu):
     if shutil.which("objdump") is None:
         pytest.fail("objdump not found (Debian package binutils; scripts/setup.sh installs it)", pytrace=False)
-    with zipfile.ZipFile(fmu_path("PointMass")) as z:
-        so = tmp_path / "PointMass.so"
-        so.write_bytes(z.read("binaries/linux64/PointMass.so"))
+    mid = read_model_description(str(fmu)).coSimulation.modelIdentifier
+    with zipfile.ZipFile(fmu) as z:
+        so = tmp_path / f"{mid}.so"
+        so.write_bytes(z.read(f"binaries/linux64/{mid}.so"))
     out = subprocess.run(["objdump", "-T", str(so)], capture_output=True, text=True, check=True).stdout
     versions = {tuple(int(x) for x in m.split(".")[:2]) for m in re.findall(r"GLIBC_(\d+\.\d+(?:\.\d+)?)", out)}
     assert versions, "no GLIBC symbol versions found: is this a glibc-linked .so?"
