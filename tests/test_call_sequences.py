@@ -21,23 +21,30 @@ Exchange functions the binary also exports) is called with valid arguments:
   time, every variable and the internal state) and all Real values before
   and after.
 
-States and how they are reached:
-- instantiated, initializationMode, stepComplete, terminated: directly;
-- stepFailed: a step that returns fmi2Discard. Per-model recipe keyed by
-  modelIdentifier (``STEP_FAILED_RECIPES``: PointMass, Feedthrough,
-  VanDerPol, Dahlquist), else a bounded generic search (extreme input /
-  parameter values and a long step). FMUs for which neither works are
-  reported (the state's test is skipped with the reason): Resource (no
-  inputs, no parameters, its step cannot fail);
-- error: a model failure (fmi2Error from the model, not a refused call):
-  an invalid parameter value the model rejects in fmi2ExitInitializationMode
-  (``ERROR_RECIPES``: PointMass, else generic search); reported likewise when
-  impossible: Feedthrough, VanDerPol, Dahlquist, Resource have no model
-  failure path at all;
-- fatal: cannot be provoked from outside without a model bug (only a panic in
-  the FMU leads there) — the searches assert they never produced fmi2Fatal;
-- stepInProgress / stepCanceled: never entered (fmi2DoStep is synchronous,
-  never returns fmi2Pending): fmi2CancelStep must be refused in every state.
+States and how they are reached — decided per FMU (keyed by modelIdentifier)
+in explicit tables, read at collection time together with every FMU's
+modelDescription, so that only cases that apply are generated (nothing is
+skipped):
+- instantiated, initializationMode, stepComplete, terminated: directly, for
+  every FMU;
+- stepFailed: a step that returns fmi2Discard, by the recipe in
+  ``STEP_FAILED_RECIPES`` (PointMass, Feedthrough, VanDerPol, Dahlquist);
+- error: a model failure (fmi2Error from the model, not a refused call), by
+  the recipe in ``ERROR_RECIPES`` (PointMass: an invalid parameter value the
+  model rejects in fmi2ExitInitializationMode);
+- a stepFailed / error an FMU has no recipe for must be documented, with the
+  reason, in ``UNREACHABLE`` (Feedthrough, VanDerPol, Dahlquist: no model
+  failure path; Resource: neither) — and a bounded generic search (extreme
+  input / parameter values, long steps) must confirm that it finds no way in;
+- fatal (only a panic in the FMU leads there), stepInProgress / stepCanceled
+  (fmi2DoStep is synchronous, never returns fmi2Pending) are unreachable for
+  every FMU (``ALWAYS_UNREACHABLE``): exhaustive searches never produce
+  fmi2Fatal, and fmi2CancelStep is refused at every point of a run.
+``test_unreachable_states_are_exactly_the_documented_ones`` asserts, per FMU,
+that the states it cannot be driven into are exactly the documented ones, and
+fails for an FMU in ``$FMU_DIR`` the tables have no entry for (a new FMU forces
+a decision). Likewise ``NON_FINITE_RECIPES`` / ``NO_NON_FINITE`` decide how
+a non-finite value is provoked for the serialization round trip.
 
 The number of (function, state) combinations tested per FMU is printed at the
 end of the module (and kept in ``COUNTS``).
@@ -60,6 +67,39 @@ from conftest import DISCARD, ERROR, FATAL, OK, WARNING, FmuInfo, Slave, fmu_dir
 
 FMU_PATHS = sorted(fmu_dir().glob("*.fmu"))
 FMU_NAMES = [p.stem for p in FMU_PATHS]
+
+
+def _read_model_descriptions():
+    """Every FMU's modelDescription, read at collection time (cheap: no
+    extraction, no library load) to decide which cases apply to it. An FMU
+    whose modelDescription cannot be read is left out of every case list and
+    fails test_unreachable_states_are_exactly_the_documented_ones."""
+    mds, errors = {}, {}
+    for path in FMU_PATHS:
+        try:
+            md = fmpy.read_model_description(str(path))
+            if md.coSimulation is None:
+                raise ValueError("no <CoSimulation> element")
+            mds[path.stem] = md
+        except Exception as e:  # noqa: BLE001 - reported by a test, see above
+            errors[path.stem] = f"{type(e).__name__}: {e}"
+    return mds, errors
+
+
+MODEL_DESCRIPTIONS, MD_ERRORS = _read_model_descriptions()
+FMUS = [n for n in FMU_NAMES if n in MODEL_DESCRIPTIONS]  # readable ones
+MODEL_ID = {n: md.coSimulation.modelIdentifier for n, md in MODEL_DESCRIPTIONS.items()}
+
+
+def for_each(argnames, cases):
+    """``pytest.mark.parametrize(argnames, cases)``, except that with no case
+    the test is not generated at all: pytest would report an empty parameter
+    set as one skipped test, and a case that does not apply must not exist."""
+    def deco(fn):
+        if not cases:
+            return None  # the module attribute is no test function any more
+        return pytest.mark.parametrize(argnames, cases)(fn)
+    return deco
 
 # ------------------------------------------------------------------ the table
 # FMI 2.0.4 standard, §4.2.4 "State Machine of Calling Sequence from Master to
@@ -139,6 +179,7 @@ ME_FUNCTIONS = {
     "fmi2GetNominalsOfContinuousStates": ["dbuf", "size"],
 }
 
+# the states some FMU can be driven into (which FMU which: reachable_states)
 REACHABLE = ("instantiated", "initializationMode", "stepComplete", "stepFailed",
              "terminated", "error")
 
@@ -154,6 +195,11 @@ def api_type(v):
 
 
 # ---------------------------------------------------------- per-model recipes
+# Every table here is keyed by modelIdentifier. An FMU in $FMU_DIR must, for
+# each of stepFailed and error, have either a recipe or an UNREACHABLE entry
+# (test_unreachable_states_are_exactly_the_documented_ones fails otherwise).
+DIRECT_STATES = ("instantiated", "initializationMode", "stepComplete", "terminated")
+
 # stepFailed: parameters set in instantiated, inputs set after initialization,
 # then steps of h until fmi2Discard (at most n).
 STEP_FAILED_RECIPES = {
@@ -169,23 +215,97 @@ STEP_FAILED_RECIPES = {
     "VanDerPol": dict(params={"x0": 0.0, "x1": 1.79e308}, inputs={}, h=0.01, n=1),
     "Dahlquist": dict(params={"x": 1.7e308, "k": -1.0}, inputs={}, h=0.1, n=1),
 }
-# Models with no failure path at all (their initialize and doStep cannot fail
-# with fmi2Error whatever the master sets): Feedthrough, VanDerPol,
-# Dahlquist, Resource (its only failure, a missing resource file, makes
-# fmi2Instantiate return NULL, which is no state). The generic search
-# below confirms it for each and reports it.
 # error: a model failure. "exit": fmi2ExitInitializationMode fails;
 # "step": a step fails with fmi2Error.
 ERROR_RECIPES = {
     # no trim (steady flight) exists at 1e-9 m/s: initialize() fails
     "PointMass": dict(params={"airspeed0": 1e-9}, at="exit"),
 }
+RECIPES = {"stepFailed": STEP_FAILED_RECIPES, "error": ERROR_RECIPES}
+
+# The states an FMU cannot be driven into from outside, with the reason.
+# Each entry is confirmed by test_unreachable_states_are_exactly_the_documented_ones
+# (a bounded generic search — extreme inputs / parameters, steps of 1 s and
+# 100 s — must find no way in; if it does, the entry is wrong: turn it into a
+# recipe).
+_NO_MODEL_FAILURE = ("no model failure path: its initialize and doStep cannot fail with "
+                     "fmi2Error whatever the master sets (a non-finite result is a "
+                     "discarded step, not an error)")
+UNREACHABLE: dict[str, dict[str, str]] = {
+    "PointMass": {},  # every state has a recipe
+    "Feedthrough": {"error": _NO_MODEL_FAILURE},
+    "VanDerPol": {"error": _NO_MODEL_FAILURE},
+    "Dahlquist": {"error": _NO_MODEL_FAILURE},
+    "Resource": {
+        "stepFailed": "no inputs and no parameters (its only variables are time and an "
+                      "Integer output): nothing a master sets can make its step fail",
+        "error": "its only failure, a missing resource file, makes fmi2Instantiate "
+                 "return NULL, which is no state; initialize and doStep cannot fail",
+    },
+}
+# Unreachable for every FMU, whatever it models.
+ALWAYS_UNREACHABLE = {
+    "fatal": "cannot be provoked from outside without a model bug (only a caught panic "
+             "leads there): test_fatal_is_not_reachable_from_outside",
+    "stepInProgress": "never entered: fmi2DoStep is synchronous, it never returns "
+                      "fmi2Pending: test_step_in_progress_and_canceled_are_never_entered",
+    "stepCanceled": "never entered: only fmi2CancelStep in stepInProgress leads there, and "
+                    "fmi2CancelStep is refused everywhere: "
+                    "test_step_in_progress_and_canceled_are_never_entered",
+}
+assert set(DIRECT_STATES) | set(RECIPES) | set(ALWAYS_UNREACHABLE) == set(STATES)
+
+# A computed variable holding ±inf / NaN in a state where the FMU state may
+# be serialized (test_serialized_state_with_non_finite_values_round_trips):
+# every variable settable in instantiated (footnote 1) set to each of these
+# values, then initialization and at most NON_FINITE_STEPS steps.
+NON_FINITE_STEPS = 2
+NON_FINITE_RECIPES = {
+    "PointMass": (1e300, -1e300),    # accelerations, drag, mach, … overflow
+    "Feedthrough": (1e300, -1e300),  # the "approx" calculated parameters/outputs
+    "VanDerPol": (1e300, -1e300),    # der(x1) = mu·(1 - x0²)·x1 - x0
+    "Dahlquist": (1e300, -1e300),    # der(x) = -k·x
+}
+# FMUs that can serialize their state but for which no non-finite value can
+# be provoked, with the reason; confirmed by
+# test_no_non_finite_value_can_be_provoked.
+NO_NON_FINITE = {
+    "Resource": "its only Real is time (independent) and nothing is settable: every Real "
+                "stays finite",
+}
+
+
+def recipe_for(model_id, state):
+    """The table's recipe for ``state`` (stepFailed / error), or None."""
+    return RECIPES[state].get(model_id)
+
+
+def reachable_states(model_id):
+    return [s for s in REACHABLE if s in DIRECT_STATES or recipe_for(model_id, s) is not None]
+
+
+def _can_serialize(md):
+    return bool(md.coSimulation.canGetAndSetFMUstate) and bool(
+        md.coSimulation.canSerializeFMUstate)
+
+
+# ------------------------------------------------------- collection-time cases
+WALK_CASES = [pytest.param(n, s, id=f"{n}-{s}") for s in REACHABLE for n in FMUS
+              if s in reachable_states(MODEL_ID[n])]
+FMUS_WITH_CONSTANTS = [n for n in FMUS if any(
+    v.variability == "constant" for v in MODEL_DESCRIPTIONS[n].modelVariables)]
+FMUS_WITH_PARAMETERS = [n for n in FMUS if any(
+    v.causality == "parameter" and v.variability in ("fixed", "tunable")
+    for v in MODEL_DESCRIPTIONS[n].modelVariables)]
+NON_FINITE_CASES = [n for n in FMUS if _can_serialize(MODEL_DESCRIPTIONS[n])
+                    and MODEL_ID[n] in NON_FINITE_RECIPES]
+NO_NON_FINITE_CASES = [n for n in FMUS if _can_serialize(MODEL_DESCRIPTIONS[n])
+                       and MODEL_ID[n] in NO_NON_FINITE]
 
 COUNTS: dict[str, dict[str, int]] = {}
-UNREACHABLE: dict[str, dict[str, str]] = {}
 FATAL_SEEN: dict[str, list[str]] = {}
 _INFOS: dict[str, FmuInfo] = {}
-_RECIPES: dict[tuple[str, str], object] = {}
+_SEARCHES: dict[tuple[str, object], tuple] = {}
 
 
 def info_for(name) -> FmuInfo:
@@ -205,8 +325,11 @@ def _report(request):
         total = sum(per.values())
         detail = ", ".join(f"{s} {per[s]}" for s in STATES if s in per)
         lines.append(f"  {fmu}: {total} ({detail})")
-        for s, why in sorted(UNREACHABLE.get(fmu, {}).items()):
-            lines.append(f"    {s} not reached: {why}")
+        mid = MODEL_ID.get(fmu)
+        documented = dict(UNREACHABLE.get(mid, {}), **ALWAYS_UNREACHABLE)
+        for s in STATES:
+            if s in documented:
+                lines.append(f"    {s} not reached: {documented[s]}")
     cap = request.config.pluginmanager.getplugin("capturemanager")
     if tr is not None and cap is not None:
         with cap.global_and_fixture_disabled():
@@ -359,17 +482,11 @@ class Harness:
         self.fresh()
         if state == "instantiated":
             return
-        if state == "stepFailed":
-            r = recipe(self, "stepFailed")
-            if r is None:
-                pytest.skip(UNREACHABLE[self.id]["stepFailed"])
-            apply_step_failed(self, r)
-            return
-        if state == "error":
-            r = recipe(self, "error")
-            if r is None:
-                pytest.skip(UNREACHABLE[self.id]["error"])
-            apply_error(self, r)
+        if state in RECIPES:
+            r = recipe_for(self.id, state)
+            assert r is not None, (f"{self.id} has no recipe for {state} (the case lists "
+                                   f"are built from reachable_states, so this is a test bug)")
+            (apply_step_failed if state == "stepFailed" else apply_error)(self, r)
             return
         assert self.setup() == OK, self.log()
         assert self.call("fmi2EnterInitializationMode") == OK, self.log()
@@ -487,8 +604,26 @@ def _candidates(v):
     return out
 
 
-def _search(hx: Harness, want: str, budget_s=4.0):
-    """Bounded generic search for a stepFailed or error recipe."""
+class Search:
+    """What a generic search tried and found."""
+
+    def __init__(self, found, tried, total):
+        self.found, self.tried, self.total = found, tried, total
+
+    @property
+    def complete(self):
+        return self.tried == self.total
+
+    def __str__(self):
+        return (f"generic search: {self.tried} of {self.total} candidates (extreme "
+                f"inputs/parameters, steps of 1 s and 100 s) tried, found "
+                f"{self.found if self.found is not None else 'none'}")
+
+
+def _search(hx: Harness, want, budget_s=10.0) -> Search:
+    """Bounded generic search for a stepFailed (``want="stepFailed"``) or error
+    recipe; stops at the first found. ``want=None``: tries every candidate (to
+    look for fmi2Fatal). Every fmi2Fatal seen is recorded in FATAL_SEEN."""
     t_end = _time.monotonic() + budget_s
     # everything settable before initialization (footnote 1) but the inputs:
     # parameters and start values of states
@@ -505,9 +640,11 @@ def _search(hx: Harness, want: str, budget_s=4.0):
             tries.append(dict(params={v.name: x}, inputs={}, h=1.0, n=1))
     if want == "error":  # params first: exit-initialization failures are the usual kind
         tries = [t for t in tries if t["params"]] + [t for t in tries if not t["params"]]
+    tried = 0
     for r in tries:
         if _time.monotonic() > t_end:
-            return None, "search budget exhausted"
+            break
+        tried += 1
         hx.fresh()
         if hx.set_named(r["params"]) != OK:
             continue
@@ -520,7 +657,7 @@ def _search(hx: Harness, want: str, budget_s=4.0):
             continue
         if st == ERROR:
             if want == "error":
-                return dict(params=r["params"], at="exit"), None
+                return Search(dict(params=r["params"], at="exit"), tried, len(tries))
             continue
         if st != OK or hx.set_named(r["inputs"]) != OK:
             continue
@@ -528,26 +665,19 @@ def _search(hx: Harness, want: str, budget_s=4.0):
         if st == FATAL:
             FATAL_SEEN.setdefault(hx.id, []).append(f"step with {r}: {hx.log()}")
         elif st == DISCARD and want == "stepFailed":
-            return r, None
+            return Search(r, tried, len(tries))
         elif st == ERROR and want == "error" and hx.error_named(0, "fmi2DoStep"):
-            return dict(r, at="step"), None
-    return None, f"no recipe in STEP_FAILED_RECIPES/ERROR_RECIPES and the generic search " \
-                 f"({len(tries)} candidates: extreme inputs/parameters, steps of 1 s and 100 s) " \
-                 f"found none"
+            return Search(dict(r, at="step"), tried, len(tries))
+    return Search(None, tried, len(tries))
 
 
-def recipe(hx: Harness, state):
-    key = (hx.id, state)
-    if key not in _RECIPES:
-        table = STEP_FAILED_RECIPES if state == "stepFailed" else ERROR_RECIPES
-        r, why = table.get(hx.id), None
-        if r is None:
-            r, why = _search(hx, state)
-        _RECIPES[key] = r
-        if r is None:
-            UNREACHABLE.setdefault(hx.id, {})[state] = why
+def searched(hx: Harness, want) -> Search:
+    """``_search``, once per (FMU, want) and module run; leaves a fresh instance."""
+    key = (hx.id, want)
+    if key not in _SEARCHES:
+        _SEARCHES[key] = _search(hx, want)
         hx.fresh()
-    return _RECIPES[key]
+    return _SEARCHES[key]
 
 
 @pytest.fixture
@@ -755,8 +885,7 @@ def calls_for(hx: Harness, state) -> list[Call]:
     return calls
 
 
-@pytest.mark.parametrize("state", REACHABLE)
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu, state", WALK_CASES)  # (FMU, state) for each state it can be driven into
 def test_every_function_in_every_state(harness, fmu, state):
     hx = harness(fmu)
     problems = []
@@ -806,21 +935,71 @@ def test_every_function_in_every_state(harness, fmu, state):
                          f"combinations fail:\n  " + "\n  ".join(problems)
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+_ADD_AN_ENTRY = (
+    "Decide, in tests/test_call_sequences.py, for each of stepFailed and error whether "
+    "{mid} can be driven into it: add a recipe to STEP_FAILED_RECIPES / ERROR_RECIPES "
+    "(keyed by modelIdentifier {mid!r}), or the reason it cannot to UNREACHABLE[{mid!r}] "
+    "(UNREACHABLE[{mid!r}] = {{}} when every state has a recipe)."
+)
+
+
+@for_each("fmu", FMU_NAMES)
+def test_unreachable_states_are_exactly_the_documented_ones(harness, fmu):
+    """The states this FMU cannot be driven into are exactly the documented
+    ones: ALWAYS_UNREACHABLE plus UNREACHABLE[modelIdentifier]. Every FMU in
+    $FMU_DIR needs a decision for stepFailed and error (a recipe or a
+    documented reason); a documented stepFailed / error must withstand a
+    complete generic search, and a recipe must lead into its state."""
+    assert fmu not in MD_ERRORS, f"{fmu}.fmu: modelDescription unreadable: {MD_ERRORS[fmu]}"
+    mid = MODEL_ID[fmu]
+    documented = UNREACHABLE.get(mid)
+    has_recipe = {s: recipe_for(mid, s) is not None for s in RECIPES}
+    assert documented is not None or any(has_recipe.values()), (
+        f"{fmu}.fmu (modelIdentifier {mid!r}) has no entry in STEP_FAILED_RECIPES, "
+        f"ERROR_RECIPES or UNREACHABLE. " + _ADD_AN_ENTRY.format(mid=mid))
+    documented = documented or {}
+    unknown = set(documented) - set(RECIPES)
+    assert not unknown, (f"UNREACHABLE[{mid!r}] names {sorted(unknown)}: only "
+                         f"{sorted(RECIPES)} are decided per FMU (the others are "
+                         f"DIRECT_STATES or ALWAYS_UNREACHABLE)")
+    undecided = [s for s in RECIPES if not has_recipe[s] and s not in documented]
+    assert not undecided, (f"{fmu}.fmu (modelIdentifier {mid!r}): no decision for "
+                           f"{undecided}. " + _ADD_AN_ENTRY.format(mid=mid))
+    both = [s for s in RECIPES if has_recipe[s] and s in documented]
+    assert not both, f"{mid}: {both} have a recipe AND an UNREACHABLE entry"
+    for s, why in dict(documented, **ALWAYS_UNREACHABLE).items():
+        assert isinstance(why, str) and why.strip(), f"{mid}: no reason given for {s}"
+    cannot = set(STATES) - set(reachable_states(mid))
+    assert cannot == set(documented) | set(ALWAYS_UNREACHABLE), (cannot, documented)
+
+    hx = harness(fmu)
+    for state in RECIPES:
+        if has_recipe[state]:
+            hx.drive(state)  # asserts that the recipe leads into the state
+            continue
+        found = searched(hx, state)
+        assert found.found is None, (
+            f"{mid} CAN be driven into {state}, documented as unreachable "
+            f"({documented[state]!r}): {found}. Move it from UNREACHABLE[{mid!r}] to "
+            f"{'STEP_FAILED_RECIPES' if state == 'stepFailed' else 'ERROR_RECIPES'}.")
+        assert found.complete, (f"{mid}: the search for a way into {state} did not complete "
+                                f"within its time budget ({found})")
+    assert not FATAL_SEEN.get(hx.id), "\n".join(FATAL_SEEN[hx.id])
+
+
+@for_each("fmu", FMUS)
 def test_fatal_is_not_reachable_from_outside(harness, fmu):
     """fatal: only a panic inside the FMU (a model bug) leads there; nothing a
-    master does may. The recipe searches of the other tests (extreme inputs
-    and parameters) must never have produced fmi2Fatal."""
+    master does may. A complete generic search (every extreme input and
+    parameter value, steps of 1 s and 100 s) must never produce fmi2Fatal."""
     hx = harness(fmu)
-    recipe(hx, "stepFailed")
-    recipe(hx, "error")
+    found = searched(hx, None)
+    assert found.complete, f"{hx.id}: the search did not complete in its budget ({found})"
     assert not FATAL_SEEN.get(hx.id), "\n".join(FATAL_SEEN[hx.id])
     COUNTS.setdefault(fmu, {})["fatal"] = 0
-    UNREACHABLE.setdefault(hx.id, {})["fatal"] = \
-        "cannot be provoked from outside without a model bug (only a caught panic leads there)"
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_step_in_progress_and_canceled_are_never_entered(harness, fmu):
     """fmi2DoStep is synchronous: it never returns fmi2Pending, so neither
     stepInProgress nor stepCanceled is ever entered, and fmi2CancelStep is
@@ -837,8 +1016,6 @@ def test_step_in_progress_and_canceled_are_never_entered(harness, fmu):
         st = hx.call("fmi2GetStatus", PENDING_STATUS, byref(v))
         assert st in (DISCARD, ERROR) or (st == OK and v.value != 5), \
             f"fmi2GetStatus(fmi2PendingStatus) = {st}, value {v.value}: claims a pending step"
-    UNREACHABLE.setdefault(hx.id, {})["stepInProgress/stepCanceled"] = \
-        "never entered: fmi2DoStep is synchronous (fmi2CancelStep refused everywhere)"
 
 
 # ------------------------------------------------------- argument edge cases
@@ -851,7 +1028,7 @@ def expect_refused(hx, st, since, *needles, unchanged=None):
     assert not missing, f"no error message mentions {missing}\n{log}"
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_null_component_is_refused_by_every_function(harness, fmu):
     hx = harness(fmu)
     hx.drive("stepComplete")
@@ -897,7 +1074,7 @@ def test_null_component_is_refused_by_every_function(harness, fmu):
     assert hx.step() == OK, hx.log()  # the real instance is untouched
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_null_arrays_and_nvr_zero(harness, fmu):
     hx = harness(fmu)
     hx.drive("stepComplete")
@@ -926,7 +1103,7 @@ def test_null_arrays_and_nvr_zero(harness, fmu):
     assert hx.step() == OK, hx.log()
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_unknown_and_wrong_type_value_references(harness, fmu):
     hx = harness(fmu)
     hx.drive("stepComplete")
@@ -951,12 +1128,11 @@ def test_unknown_and_wrong_type_value_references(harness, fmu):
     assert hx.step() == OK, hx.log()
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS_WITH_CONSTANTS)
 def test_setting_a_constant_is_refused_in_every_state(harness, fmu):
     hx = harness(fmu)
     consts = [v for v in hx.vars if v.variability == "constant"]
-    if not consts:
-        pytest.skip(f"{fmu} has no constant")
+    assert consts, f"{fmu}: FMUS_WITH_CONSTANTS lists it, yet it has no constant"
     for state in ("instantiated", "initializationMode", "stepComplete"):
         hx.drive(state)
         for v in consts:
@@ -968,14 +1144,13 @@ def test_setting_a_constant_is_refused_in_every_state(harness, fmu):
             assert not d, f"setting constant {v.name} in {state} changed the instance: {d}"
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS_WITH_PARAMETERS)
 def test_fixed_parameter_after_initialization_and_tunable_between_steps(harness, fmu):
     hx = harness(fmu)
     hx.drive("stepComplete")
     fixed = [v for v in hx.vars if v.causality == "parameter" and v.variability == "fixed"]
     tunable = [v for v in hx.vars if v.causality == "parameter" and v.variability == "tunable"]
-    if not fixed and not tunable:
-        pytest.skip(f"{fmu} has no parameters")
+    assert fixed or tunable, f"{fmu}: FMUS_WITH_PARAMETERS lists it, yet it has no parameter"
     for v in fixed:
         before = hx.signature()
         n = len(hx.messages)
@@ -1041,7 +1216,7 @@ def tamper(hx):
     return changed
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_reset_then_a_second_run_equals_the_first(harness, fmu):
     """A full run (the default experiment, at most 200 steps), fmi2Reset from
     terminated and from stepComplete after changing every input and tunable
@@ -1066,8 +1241,8 @@ def test_reset_then_a_second_run_equals_the_first(harness, fmu):
     assert third == first, "the run after fmi2Reset from stepComplete differs from the first"
     assert hx.call("fmi2Terminate") == OK, hx.log()
     # and from the failure states, where the model was driven somewhere odd
-    for state in ("stepFailed", "error"):
-        if recipe(hx, state) is None:
+    for state in reachable_states(hx.id):
+        if state not in RECIPES:
             continue
         hx.drive(state)
         assert hx.call("fmi2Reset") == OK, f"fmi2Reset in {state}\n{hx.log()}"
@@ -1081,7 +1256,7 @@ def test_reset_then_a_second_run_equals_the_first(harness, fmu):
         other.close()
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_do_step_timing_errors(harness, fmu):
     hx = harness(fmu)
     hx.drive("stepComplete")
@@ -1103,7 +1278,7 @@ def test_do_step_timing_errors(harness, fmu):
     assert hx.step() == OK, hx.log()
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+@for_each("fmu", FMUS)
 def test_step_past_stop_time(harness, fmu):
     hx = harness(fmu)
     hx.fresh()
@@ -1130,34 +1305,48 @@ def test_step_past_stop_time(harness, fmu):
     assert hx.call("fmi2Terminate") == OK, hx.log()
 
 
-@pytest.mark.parametrize("fmu", FMU_NAMES)
+def provoke_non_finite(hx, value):
+    """Every variable settable in instantiated (footnote 1) set to ``value``,
+    then initialization and at most NON_FINITE_STEPS steps, until a Real is
+    ±inf or NaN (checked after initialization and after each step). Returns
+    the names of the non-finite Reals (empty: none could be provoked)."""
+    reals = hx.by_type["Real"]
+    hx.fresh()
+    for v in reals:
+        if footnote_settable(v, "1") and v.causality != "independent":
+            hx.set_vars([v], [value])  # refused (min/max) ones stay
+    hx.setup()
+    hx.call("fmi2EnterInitializationMode")
+    hx.call("fmi2ExitInitializationMode")
+    for k in range(NON_FINITE_STEPS + 1):
+        st, vals = hx.get_reals(reals)
+        bad = [v.name for v, x in zip(reals, vals) if not math.isfinite(x)]
+        if st == OK and bad:
+            return bad
+        if k < NON_FINITE_STEPS:
+            hx.step()
+    return []
+
+
+@for_each("fmu", NON_FINITE_CASES)  # can serialize, with a NON_FINITE_RECIPES entry
 def test_serialized_state_with_non_finite_values_round_trips(harness, fmu):
     """What fmi2SerializeFMUstate wrote, fmi2DeSerializeFMUstate must read
     back (FMI 2.0 §2.1.8), in any state where both are allowed — also when a
     computed variable (an output, a local, a state derivative) holds ±inf or
     NaN, as it legitimately does right before a step is discarded or after a
-    model failure. Provoked generically: every variable settable in
-    instantiated (footnote 1) set to ±1e300, then initialization and a step."""
+    model failure. Provoked by the FMU's NON_FINITE_RECIPES entry: every
+    variable settable in instantiated (footnote 1) set to each of its values
+    (±1e300), then initialization and a step."""
     hx = harness(fmu)
-    if not hx.can_serialize:
-        pytest.skip(f"{fmu}: canSerializeFMUstate is false")
-    reals = hx.by_type["Real"]
-    for sign in (1.0, -1.0):
-        hx.fresh()
-        for v in reals:
-            if footnote_settable(v, "1") and v.causality != "independent":
-                hx.set_vars([v], [sign * 1e300])  # refused (min/max) ones stay
-        hx.setup()
-        hx.call("fmi2EnterInitializationMode")
-        hx.call("fmi2ExitInitializationMode")
-        for _ in range(2):
-            st, vals = hx.get_reals(reals)
-            bad = [v.name for v, x in zip(reals, vals) if not math.isfinite(x)]
-            if st == OK and bad:
-                break
-            hx.step()
-        else:
-            continue
+    assert hx.can_serialize, f"{fmu}: NON_FINITE_CASES lists it, yet it cannot serialize"
+    values = NON_FINITE_RECIPES[hx.id]
+    assert values, f"NON_FINITE_RECIPES[{hx.id!r}] is empty"
+    for value in values:
+        bad = provoke_non_finite(hx, value)
+        assert bad, (f"{fmu}: NON_FINITE_RECIPES value {value} provoked no non-finite value "
+                     f"(every Real finite after initialization and {NON_FINITE_STEPS} steps): "
+                     f"fix the recipe, or move {hx.id!r} to NO_NON_FINITE with the reason"
+                     f"\n{hx.log()}")
         p = c_void_p()
         assert hx.call("fmi2GetFMUstate", byref(p)) == OK, hx.log()
         size = c_size_t()
@@ -1172,5 +1361,36 @@ def test_serialized_state_with_non_finite_values_round_trips(harness, fmu):
         assert hx.call("fmi2SetFMUstate", q) == OK, hx.log()
         hx.call("fmi2FreeFMUstate", byref(q))
         hx.call("fmi2FreeFMUstate", byref(p))
+
+
+@for_each("fmu", NO_NON_FINITE_CASES)  # can serialize, with a NO_NON_FINITE entry
+def test_no_non_finite_value_can_be_provoked(harness, fmu):
+    """The FMUs of NO_NON_FINITE: every variable settable in instantiated set
+    to +1e300 and to -1e300, initialization and steps leave every Real finite
+    (if one is not, the FMU belongs in NON_FINITE_RECIPES)."""
+    hx = harness(fmu)
+    assert NO_NON_FINITE[hx.id].strip(), f"NO_NON_FINITE[{hx.id!r}]: no reason given"
+    for value in (1e300, -1e300):
+        bad = provoke_non_finite(hx, value)
+        assert not bad, (f"{fmu}: documented as unable to hold a non-finite value "
+                         f"({NO_NON_FINITE[hx.id]!r}), yet {value} everywhere makes {bad[:4]} "
+                         f"non-finite: move {hx.id!r} to NON_FINITE_RECIPES")
+
+
+@for_each("fmu", FMU_NAMES)
+def test_non_finite_recipe_is_decided(fmu):
+    """Every FMU that can serialize its state has a decision on how a
+    non-finite value is provoked: NON_FINITE_RECIPES or NO_NON_FINITE."""
+    assert fmu not in MD_ERRORS, f"{fmu}.fmu: modelDescription unreadable: {MD_ERRORS[fmu]}"
+    mid = MODEL_ID[fmu]
+    entries = [t for t, table in (("NON_FINITE_RECIPES", NON_FINITE_RECIPES),
+                                  ("NO_NON_FINITE", NO_NON_FINITE)) if mid in table]
+    if not _can_serialize(MODEL_DESCRIPTIONS[fmu]):
+        assert not entries, (f"{mid} cannot serialize its FMU state, yet has an entry in "
+                             f"{entries}: remove it")
         return
-    pytest.skip(f"{fmu}: no non-finite value could be provoked (±1e300 everywhere)")
+    assert entries, (f"{fmu}.fmu (modelIdentifier {mid!r}) can serialize its FMU state but has "
+                     f"no entry in NON_FINITE_RECIPES or NO_NON_FINITE of "
+                     f"tests/test_call_sequences.py: add the values (e.g. (1e300, -1e300)) "
+                     f"that make a computed Real non-finite, or the reason none can")
+    assert len(entries) == 1, f"{mid} is in both {entries}"
