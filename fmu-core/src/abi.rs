@@ -134,12 +134,17 @@ fn quiet_panics() {
     ONCE.call_once(|| std::panic::set_hook(Box::new(|_| {})));
 }
 
+/// The instance behind `c`: NULL is refused, and the magic number is read
+/// before a reference is made. That catches a pointer to something else or
+/// to a freed instance as long as the memory is still mapped; it cannot make
+/// a wild pointer safe (no check can), so it is a best effort.
 unsafe fn instance_mut<'a, M: Model>(c: Fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
-    let inst = &mut *(c as *mut Instance<M>);
-    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+    let p = c as *mut Instance<M>;
+    let magic = std::ptr::read_volatile(std::ptr::addr_of!((*p).magic));
+    (magic == INSTANCE_MAGIC).then(|| &mut *p)
 }
 
 /// A slice from a C array; `None` when the pointer is NULL with `n > 0`.
@@ -309,7 +314,21 @@ pub unsafe fn instantiate<M: Model>(
             Ok(None) => (resources_next_to_library::<M>(), None),
             Err(e) => (resources_next_to_library::<M>(), Some(e)),
         };
-        let inst = match Instance::<M>::new(name, callbacks, logging_on != 0, resource_dir) {
+        // The GUID first: a wrong one must not run any model code (resources, ...).
+        let decl = crate::description::Declaration::<M>::new();
+        match given_guid {
+            Some(g) if g == decl.guid() => {}
+            other => {
+                return fail(&format!(
+                    "fmi2Instantiate: GUID mismatch: this binary is {} but the master passed {}",
+                    decl.guid(),
+                    other
+                        .map(|g| format!("'{g}'"))
+                        .unwrap_or_else(|| "NULL or non-UTF-8".to_string())
+                ))
+            }
+        }
+        let inst = match Instance::<M>::new(decl, name, callbacks, logging_on != 0, resource_dir) {
             Ok(i) => i,
             Err(e) => {
                 return fail(&format!(
@@ -317,18 +336,6 @@ pub unsafe fn instantiate<M: Model>(
                 ))
             }
         };
-        match given_guid {
-            Some(g) if g == inst.decl.guid() => {}
-            other => {
-                return fail(&format!(
-                    "fmi2Instantiate: GUID mismatch: this binary is {} but the master passed {}",
-                    inst.decl.guid(),
-                    other
-                        .map(|g| format!("'{g}'"))
-                        .unwrap_or_else(|| "NULL or non-UTF-8".to_string())
-                ))
-            }
-        }
         if let Some(e) = loc_problem {
             inst.log_status(
                 Status::Warning,
@@ -799,4 +806,13 @@ pub unsafe fn declaration_problems<M: Model>(buf: *mut c_char, size: usize) -> u
         )
     })
     .unwrap_or(0)
+}
+
+impl<M: Model> Drop for Instance<M> {
+    fn drop(&mut self) {
+        // Best effort against a component pointer used after fmi2FreeInstance
+        // (volatile, so the store is not dropped as dead before the free).
+        // SAFETY: writes a field of `self`, which is valid here.
+        unsafe { std::ptr::write_volatile(&mut self.magic, 0) };
+    }
 }

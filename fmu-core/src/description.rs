@@ -303,6 +303,14 @@ pub fn declaration_problems<M: Model>(decl: &Declaration<M>) -> Vec<String> {
                 v.name
             ));
         }
+        if let Access::Enumeration(_, ty) = v.access {
+            if ty >= decl.enumerations.len() {
+                out.push(format!(
+                    "variable '{}': enumeration type handle {ty} was not declared",
+                    v.name
+                ));
+            }
+        }
         if let Some(state) = &v.derivative_of {
             if !decl
                 .vars

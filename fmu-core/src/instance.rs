@@ -266,8 +266,6 @@ pub struct Instance<M: Model> {
     states: Vec<Box<FmuState<M>>>,
     /// Keeps the strings returned by `fmi2GetString` alive until the next call.
     string_buffer: Vec<CString>,
-    /// Status of the last `fmi2DoStep`.
-    last_step_status: Status,
 }
 
 fn category_index(name: &str) -> Option<usize> {
@@ -302,12 +300,12 @@ fn reject<T>(msg: String) -> Result<T, Fail> {
 impl<M: Model> Instance<M> {
     /// Creates an instance; logs and returns `None` on failure.
     pub(crate) fn new(
+        decl: Declaration<M>,
         name: &str,
         callbacks: Fmi2CallbackFunctions,
         logging_on: bool,
         resource_dir: Option<std::path::PathBuf>,
     ) -> Result<Box<Self>, String> {
-        let decl = Declaration::<M>::new();
         let mut model = M::default();
         let ctx = InstanceContext {
             instance_name: name.to_string(),
@@ -341,7 +339,6 @@ impl<M: Model> Instance<M> {
             }),
             states: Vec::new(),
             string_buffer: Vec::new(),
-            last_step_status: Status::Ok,
         }))
     }
 
@@ -502,6 +499,7 @@ impl<M: Model> Instance<M> {
         }
         self.rt.start_time = start;
         self.rt.time = start;
+        self.rt.base_time = start;
         self.rt.last_successful_time = start;
         self.rt.stop_time = stop.filter(|s| s.is_finite());
         self.rt.tolerance = tol;
@@ -576,7 +574,6 @@ impl<M: Model> Instance<M> {
             step_size: 0.0,
             dirty: true,
         };
-        self.last_step_status = Status::Ok;
         self.log(Status::Ok, "logEvents", "reset to the instantiated state");
         Ok(Status::Ok)
     }
@@ -859,14 +856,12 @@ impl<M: Model> Instance<M> {
                 self.rt.time = self.rt.base_time + (self.rt.steps - self.rt.base_steps) as f64 * h;
                 self.rt.last_successful_time = self.rt.time;
                 self.rt.dirty = false;
-                self.last_step_status = Status::Ok;
                 Ok(Status::Ok)
             }
             Err(StepError::Discard(why)) => {
                 self.rt.model = before;
                 self.rt.last_successful_time = now;
                 self.rt.mode = Mode::StepFailed;
-                self.last_step_status = Status::Discard;
                 self.log_status(
                     Status::Discard,
                     &format!("fmi2DoStep: step from t = {t} with h = {h} discarded, state kept at t = {now}: {why}"),
@@ -875,7 +870,6 @@ impl<M: Model> Instance<M> {
             }
             Err(StepError::Error(why)) => {
                 self.rt.model = before;
-                self.last_step_status = Status::Error;
                 Err(Fail::Failed(format!(
                     "step from t = {t} with h = {h} failed: {why}"
                 )))
@@ -885,7 +879,16 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn get_status(&self, kind: i32) -> Result<(Status, Status), Fail> {
         match kind {
-            0 => Ok((Status::Ok, self.last_step_status)),
+            // The last step's status follows from the state: a discarded step
+            // leaves stepFailed (and survives fmi2SetFMUstate consistently).
+            0 => Ok((
+                Status::Ok,
+                if self.rt.mode == Mode::StepFailed {
+                    Status::Discard
+                } else {
+                    Status::Ok
+                },
+            )),
             1 => Ok((Status::Discard, Status::Ok)),
             2 | 3 => reject(format!(
                 "status kind {kind} is not a fmi2Status kind (use the typed getter)"
@@ -1073,6 +1076,9 @@ impl<M: Model> Instance<M> {
             .fold(0.0_f64, |m, f| m.max(f(&mut self.rt.model).abs()));
         // Central differences: step ~ cbrt(machine epsilon) relative to the knowns.
         let eps = 6e-6 * x_max.max(1.0) / dv_max;
+        if !eps.is_finite() || eps == 0.0 {
+            return reject(format!("no usable finite-difference step for seeds up to {dv_max:e} and knowns up to {x_max:e}"));
+        }
         let init = self.rt.mode == Mode::InitializationMode;
         let (start, time) = (self.rt.start_time, self.rt.time);
         let eval = |sign: f64, base: &M| -> Result<Vec<f64>, Fail> {
@@ -1094,16 +1100,17 @@ impl<M: Model> Instance<M> {
         };
         let plus = eval(1.0, &self.rt.model)?;
         let minus = eval(-1.0, &self.rt.model)?;
-        for (o, (p, m)) in out.iter_mut().zip(plus.iter().zip(&minus)) {
-            *o = (p - m) / (2.0 * eps);
+        let mut result = Vec::with_capacity(out.len());
+        for (p, m) in plus.iter().zip(&minus) {
+            let d = (p - m) / (2.0 * eps);
+            if !d.is_finite() {
+                return reject(format!(
+                    "the finite difference (step {eps:e}) gave {d}: the seeds or the values are out of range"
+                ));
+            }
+            result.push(d);
         }
+        out.copy_from_slice(&result);
         Ok(Status::Ok)
-    }
-}
-
-impl<M: Model> Drop for Instance<M> {
-    fn drop(&mut self) {
-        // A dangling component pointer used after fmi2FreeInstance then fails the magic check.
-        self.magic = 0;
     }
 }

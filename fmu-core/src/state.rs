@@ -378,10 +378,19 @@ pub fn deserialize<M: Model>(
     rt.base_time = r.finite("step base time")?;
     rt.base_steps = r.u64("step base count")?;
     rt.step_size = r.finite("step size")?;
-    if rt.base_steps > rt.steps || rt.step_size < 0.0 {
+    if rt.base_steps > rt.steps || rt.step_size < 0.0 || rt.steps == u64::MAX {
         return Err(format!(
-            "step base {} after step {} or negative step size {}",
+            "step base {} after step {}, or step size {} negative",
             rt.base_steps, rt.steps, rt.step_size
+        ));
+    }
+    // The clock must be the one the state's own steps give (time = base + n·h),
+    // or the next fmi2DoStep would jump to another time without notice.
+    let clock = rt.base_time + (rt.steps - rt.base_steps) as f64 * rt.step_size;
+    if clock != rt.time {
+        return Err(format!(
+            "time {} does not match the step clock {clock}",
+            rt.time
         ));
     }
     let n = r.u32("variable count")? as usize;
@@ -418,12 +427,16 @@ pub fn deserialize<M: Model>(
                 } else {
                     r.f64(&v.name)?
                 };
-                in_range(x)?;
+                if from_master {
+                    in_range(x)?;
+                }
                 *f(&mut rt.model) = x;
             }
             (Access::Integer(f), TAG_INTEGER) => {
                 let x = r.i32(&v.name)?;
-                in_range(f64::from(x))?;
+                if matches!(v.causality, Causality::Input | Causality::Parameter) {
+                    in_range(f64::from(x))?;
+                }
                 *f(&mut rt.model) = x;
             }
             (Access::Enumeration(f, ty), TAG_INTEGER) => {

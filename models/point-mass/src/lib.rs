@@ -427,6 +427,8 @@ impl Model for PointMass {
         d.real("temperatureOffset", |m| &mut m.ac.temperature_offset)
             .tunable()
             .unit("K")
+            .min(-100.0)
+            .max(100.0)
             .describe("ISA temperature deviation (pressure follows the standard atmosphere); tunable between steps");
 
         // Initial conditions

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PointMass" guid="{041d9e65-7257-8fed-8c47-861528972610}" description="Point-mass flight dynamics of a regional turboprop (ODE4HERA UERA, ATR 72-600 data): Nonlinear Aircraft Performance Equations over a flat Earth, smooth ISA air data, body-axis thrust, first-order angle-of-attack and bank lags" author="fmu-export project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PointMass" guid="{f2802a2e-2cb7-83af-b4f8-aaeca4cef6fc}" description="Point-mass flight dynamics of a regional turboprop (ODE4HERA UERA, ATR 72-600 data): Nonlinear Aircraft Performance Equations over a flat Earth, smooth ISA air data, body-axis thrust, first-order angle-of-attack and bank lags" author="fmu-export project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PointMass" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1/rad">
@@ -218,7 +218,7 @@
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="temperatureOffset" valueReference="51" description="ISA temperature deviation (pressure follows the standard atmosphere); tunable between steps" causality="parameter" variability="tunable">
-      <Real unit="K" start="0"/>
+      <Real unit="K" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="mass0" valueReference="52" description="Initial mass" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="21000"/>
