@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# The main job: set up, build every FMU into target/fmu/, fly PointMass with
-# fmpy (trimmed cruise, 1000 m climb, 90 degree turn) and write
-# out/pointmass_flight.csv and out/pointmass_flight.png.
+# The main job: set up, build every FMU into target/fmu/, then with fmpy as the
+# master:
+#  - fly the ODE4HERA mission (PointMass + Powertrain + Autopilot, 0.01 s steps)
+#    with both control laws: out/mission_siso.csv, out/mission_tecs.csv,
+#    out/mission.png;
+#  - fly PointMass alone (trimmed cruise, 1000 m climb, 90 degree turn):
+#    out/pointmass_flight.csv, out/pointmass_flight.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 source scripts/env.sh
 cargo run --release -q -p fmu-export -- build --all
+python -m scripts.mission.run --fmu-dir "$FMU_DIR" --out out
 python scripts/fly_pointmass.py --fmu "$FMU_DIR/PointMass.fmu" --out out

@@ -214,12 +214,31 @@ STEP_FAILED_RECIPES = {
     # test_serialized_state_with_non_finite_values_round_trips.)
     "VanDerPol": dict(params={"x0": 0.0, "x1": 1.79e308}, inputs={}, h=0.01, n=1),
     "Dahlquist": dict(params={"x": 1.7e308, "k": -1.0}, inputs={}, h=0.1, n=1),
+    # a step of 2e5 s needs 2e7 RK4 substeps of solverStep = 0.01 s, more than
+    # the integrator's limit of 1e7: discarded before any substep, so the
+    # master may retry shorter. (Its other discard, "non-finite thrust", needs
+    # an overflow such as density = 1e300, which already leaves NaN outputs
+    # before the step, so fmi2GetDirectionalDerivative in stepFailed could
+    # not answer.)
+    "Powertrain": dict(params={}, inputs={}, h=2e5, n=1),
+    # a flight path angle of 1.7e308 rad: the proportional term
+    # sisoGammaKp·(gamma_c − gamma) overflows to −inf, the back-calculation
+    # anti-windup drives the α integrator to +inf: "controller state 0 would
+    # become inf", discarded
+    "Autopilot": dict(params={}, inputs={"flightPathAngle": 1.7e308}, h=0.01, n=1),
 }
 # error: a model failure. "exit": fmi2ExitInitializationMode fails;
 # "step": a step fails with fmi2Error.
 ERROR_RECIPES = {
     # no trim (steady flight) exists at 1e-9 m/s: initialize() fails
     "PointMass": dict(params={"airspeed0": 1e-9}, at="exit"),
+    # solverStep above engineTimeConstant (1.5 s): initialize() refuses it.
+    # (density = 0 is refused too, "initial shaft power 0 W", but leaves the
+    # thrust 0/0 = NaN, so fmi2GetDirectionalDerivative in error could not
+    # answer.)
+    "Powertrain": dict(params={"solverStep": 2.0}, at="exit"),
+    # alphaMin above alphaMax (0.17 rad): the parameter check in initialize() fails
+    "Autopilot": dict(params={"alphaMin": 0.2}, at="exit"),
 }
 RECIPES = {"stepFailed": STEP_FAILED_RECIPES, "error": ERROR_RECIPES}
 
@@ -233,6 +252,8 @@ _NO_MODEL_FAILURE = ("no model failure path: its initialize and doStep cannot fa
                      "discarded step, not an error)")
 UNREACHABLE: dict[str, dict[str, str]] = {
     "PointMass": {},  # every state has a recipe
+    "Powertrain": {},  # every state has a recipe
+    "Autopilot": {},  # every state has a recipe
     "Feedthrough": {"error": _NO_MODEL_FAILURE},
     "VanDerPol": {"error": _NO_MODEL_FAILURE},
     "Dahlquist": {"error": _NO_MODEL_FAILURE},
@@ -265,6 +286,11 @@ NON_FINITE_RECIPES = {
     "Feedthrough": (1e300, -1e300),  # the "approx" calculated parameters/outputs
     "VanDerPol": (1e300, -1e300),    # der(x1) = mu·(1 - x0²)·x1 - x0
     "Dahlquist": (1e300, -1e300),    # der(x) = -k·x
+    # static thrust (2·rho·A·(FM·P)²)^(1/3) overflows: thrust inf/inf = NaN.
+    # (-1e300 provokes nothing: density, min 0, refuses it, and the others
+    # saturate, give thrust 0 or fail the parameter check.)
+    "Powertrain": (1e300,),
+    "Autopilot": (1e300, -1e300),    # |velocity| = inf: airspeedRate = a·v/|v| = NaN
 }
 # FMUs that can serialize their state but for which no non-finite value can
 # be provoked, with the reason; confirmed by
@@ -600,7 +626,8 @@ def _candidates(v):
     else:
         raw = [0.0, -1.0, 1e-9, -1e9, 1e9, 1e300, -1e300]
     out = [x for x in raw if lo <= x <= hi]
-    out += [x for x in (lo, hi) if math.isfinite(x) and x not in out]
+    out += [int(x) if api_type(v) == "Integer" else x
+            for x in (lo, hi) if math.isfinite(x) and x not in out]
     return out
 
 

@@ -1,0 +1,16 @@
+"""Multi-FMU mission co-simulation of the ODE4HERA UERA (seed 001, Fig. 6).
+
+Modules:
+
+- ``atmosphere``: smooth ISA (DESIGN.md section 5) and isentropic air data
+  (CAS <-> TAS), a Python twin of ``models/environment``;
+- ``profile``: the mission definition (``scripts/mission.toml``) and the
+  smooth target signals altitudeTarget(t), airspeedTarget(t) (true airspeed);
+- ``master``: a fixed-step (Jacobi) co-simulation master on fmpy's low-level
+  ``FMU2Slave``, connections by name, recorder, timing of the fmi2 calls;
+- ``ssp``: the same system as an SSP 1.0 package, schema validation, and runs
+  by libcosim (``CosimExecution.from_ssp_file``) and fmpy's SSP runner;
+- ``analysis``: tracking figures per phase (overshoot, settling, lag);
+- ``plots``: the Fig. 6 style figure;
+- ``run``: the entry point ``python -m scripts.mission.run --out out/``.
+"""

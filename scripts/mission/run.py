@@ -1,0 +1,66 @@
+"""Fly the mission with both Autopilot laws; write CSVs and the Fig. 6 plot.
+
+    python -m scripts.mission.run --out out/ [--mission scripts/mission.toml]
+        [--fmu-dir target/fmu] [--hold-minutes 45] [--laws siso,tecs]
+        [--every 10] [--compare]
+
+Writes out/mission_siso.csv, out/mission_tecs.csv (every recorded signal,
+each ``--every``-th communication point), out/mission.png, and prints the
+phase table, timings and tracking figures. ``--compare`` also builds the SSP
+package and runs the three-master comparison (out/mission_compare.ssp).
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+
+from . import analysis
+from .fly import DEFAULT_MISSION, fly, fmu_dir_default
+from .plots import plot_laws
+from .profile import Mission
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default="out")
+    ap.add_argument("--mission", default=str(DEFAULT_MISSION))
+    ap.add_argument("--fmu-dir", default=None)
+    ap.add_argument("--hold-minutes", type=float, default=None, help="length of the final hold")
+    ap.add_argument("--laws", default="siso,tecs")
+    ap.add_argument("--every", type=int, default=10, help="write every n-th point to the CSV")
+    ap.add_argument("--compare", action="store_true", help="also run the SSP three-master comparison")
+    args = ap.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    mission = Mission.load(args.mission, hold_s=None if args.hold_minutes is None else 60 * args.hold_minutes)
+    print(mission.table())
+    results = {}
+    for law in args.laws.split(","):
+        r = fly(mission, fmu_dir=args.fmu_dir or fmu_dir_default(), law=law)
+        results[law] = r
+        csv = out / f"mission_{law}.csv"
+        r.write_csv(csv, every=args.every)
+        print(f"\n[{law}] {r.summary()}\n  trim: " + ", ".join(
+            f"{k} = {v:.6g}" for k, v in r.report.items() if isinstance(v, float)))
+        for w in r.report.get("warnings", []):
+            print("  warning:", w)
+        print(analysis.format_rows(analysis.phase_figures(r, mission)))
+        print(f"  wrote {csv}")
+    png = out / "mission.png"
+    plot_laws(results, png, title=mission.name)
+    print(f"wrote {png}")
+    if args.compare:
+        from .compare import differences, run_three
+        c = run_three(out, fmu_dir=args.fmu_dir)
+        print(f"\nSSP {c['ssp']}: schema problems {c['schema_problems'] or 'none'}; "
+              f"libcosim {c['libcosim_wall']:.2f} s, fmpy SSP runner {c['fmpy_ssp_wall']:.2f} s, "
+              f"our master {c['fmpy'].wall_time:.2f} s")
+        for s, d in differences(c).items():
+            print(f"  {s:32s} " + " ".join(f"{k}={v:.2g}" for k, v in d.items() if k != "scale"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
