@@ -39,6 +39,60 @@ pub struct ModelInfo {
     pub provides_directional_derivative: bool,
 }
 
+impl ModelInfo {
+    /// The facts every model of this project shares (author, licence, a
+    /// default experiment of 0–600 s at 0.01 s, no direct feedthrough,
+    /// directional derivatives provided); adjust with the builders below.
+    /// `version` is usually `env!("CARGO_PKG_VERSION")` of the model crate.
+    pub fn new(
+        model_name: &'static str,
+        model_identifier: &'static str,
+        description: &'static str,
+        version: &'static str,
+    ) -> Self {
+        ModelInfo {
+            model_name,
+            model_identifier,
+            description,
+            author: "fmu-export project",
+            version,
+            copyright: "",
+            license: "MIT OR Apache-2.0",
+            default_experiment: DefaultExperiment {
+                start_time: Some(0.0),
+                stop_time: Some(600.0),
+                tolerance: None,
+                step_size: Some(0.01),
+            },
+            direct_feedthrough: false,
+            provides_directional_derivative: true,
+        }
+    }
+
+    /// The default experiment: start, stop and communication step [s].
+    pub fn experiment(mut self, start: f64, stop: f64, step: f64) -> Self {
+        self.default_experiment = DefaultExperiment {
+            start_time: Some(start),
+            stop_time: Some(stop),
+            tolerance: None,
+            step_size: Some(step),
+        };
+        self
+    }
+
+    /// Outputs depend directly on inputs.
+    pub fn direct_feedthrough(mut self) -> Self {
+        self.direct_feedthrough = true;
+        self
+    }
+
+    /// `providesDirectionalDerivative="false"`.
+    pub fn without_directional_derivatives(mut self) -> Self {
+        self.provides_directional_derivative = false;
+        self
+    }
+}
+
 /// How a variable's value is reached inside the model struct.
 pub enum Access<M> {
     /// A `Real` variable.

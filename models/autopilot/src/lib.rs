@@ -17,7 +17,7 @@ pub mod control;
 
 use control::{Inputs, Params, Signals, N};
 use fmu_core::integrators::rk4_integrate_checked;
-use fmu_core::{Declarer, DefaultExperiment, Model, ModelInfo, StepError};
+use fmu_core::{Declarer, Model, ModelInfo, StepError};
 
 /// The FMU's data: parameters, inputs, state and outputs.
 #[derive(Debug, Clone)]
@@ -59,25 +59,10 @@ type Acc = fn(&mut Autopilot) -> &mut f64;
 
 impl Model for Autopilot {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Autopilot",
-            model_identifier: "Autopilot",
-            description: "Longitudinal autopilot and autothrottle of a regional turboprop: \
+        ModelInfo::new("Autopilot", "Autopilot", "Longitudinal autopilot and autothrottle of a regional turboprop: \
                           altitude and true airspeed targets to commanded angle of attack and power lever, \
-                          either two SISO PI loops (ODE4HERA) or the Total Energy Control System (Lambregts)",
-            author: "fmu-export project",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(600.0),
-                tolerance: None,
-                step_size: Some(0.01),
-            },
-            direct_feedthrough: true,
-            provides_directional_derivative: true,
-        }
+                          either two SISO PI loops (ODE4HERA) or the Total Energy Control System (Lambregts)", env!("CARGO_PKG_VERSION"))
+            .direct_feedthrough()
     }
 
     fn declare(d: &mut Declarer<Self>) {

@@ -10,7 +10,7 @@ pub mod physics;
 
 use environment::{isa::geometric_altitude, Atmosphere, SmoothIsa};
 use fmu_core::integrators::{rk4_integrate_checked, Dopri5, Dopri5Options};
-use fmu_core::{Declarer, DefaultExperiment, Model, ModelInfo, StateVisitor, StepError};
+use fmu_core::{Declarer, Model, ModelInfo, StateVisitor, StepError};
 use physics::{ix, Aircraft, Inputs, Outputs, N};
 
 /// Parameters that set the initial condition.
@@ -184,25 +184,9 @@ impl PointMass {
 
 impl Model for PointMass {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "PointMass",
-            model_identifier: "PointMass",
-            description: "Point-mass flight dynamics of a regional turboprop (ODE4HERA UERA, ATR 72-600 data): \
+        ModelInfo::new("PointMass", "PointMass", "Point-mass flight dynamics of a regional turboprop (ODE4HERA UERA, ATR 72-600 data): \
                           Nonlinear Aircraft Performance Equations over a flat Earth, smooth ISA air data, \
-                          body-axis thrust, first-order angle-of-attack and bank lags",
-            author: "fmu-export project",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(600.0),
-                tolerance: None,
-                step_size: Some(0.01),
-            },
-            direct_feedthrough: false,
-            provides_directional_derivative: true,
-        }
+                          body-axis thrust, first-order angle-of-attack and bank lags", env!("CARGO_PKG_VERSION"))
     }
 
     fn declare(d: &mut Declarer<Self>) {

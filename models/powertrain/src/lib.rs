@@ -16,7 +16,7 @@
 pub mod physics;
 
 use fmu_core::integrators::rk4_integrate_checked;
-use fmu_core::{Declarer, DefaultExperiment, Model, ModelInfo, StateVisitor, StepError};
+use fmu_core::{Declarer, Model, ModelInfo, StateVisitor, StepError};
 use physics::{ix, Inputs, Outputs, Powertrain, N};
 
 /// The FMU's data: parameters, inputs, state and outputs.
@@ -86,26 +86,11 @@ impl PowertrainFmu {
 
 impl Model for PowertrainFmu {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Powertrain",
-            model_identifier: "Powertrain",
-            description: "Hybrid-electric twin-turboprop powertrain of a regional aircraft (ODE4HERA UERA, \
+        ModelInfo::new("Powertrain", "Powertrain", "Hybrid-electric twin-turboprop powertrain of a regional aircraft (ODE4HERA UERA, \
                           ATR 72-600 / PW127M data): flat-rated power lapsing with density, first-order engine \
                           lag, gas-turbine/electric-motor split with PSFC fuel flow and a battery state of \
-                          charge, propeller thrust eta_p P/V with a momentum-theory static limit",
-            author: "fmu-export project",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(600.0),
-                tolerance: None,
-                step_size: Some(0.01),
-            },
-            direct_feedthrough: true,
-            provides_directional_derivative: true,
-        }
+                          charge, propeller thrust eta_p P/V with a momentum-theory static limit", env!("CARGO_PKG_VERSION"))
+            .direct_feedthrough()
     }
 
     fn declare(d: &mut Declarer<Self>) {

@@ -12,7 +12,7 @@
 
 #![deny(unsafe_code)]
 
-use fmu_core::{Declarer, DefaultExperiment, Initial, Model, ModelInfo, StepError};
+use fmu_core::{Declarer, Initial, Model, ModelInfo, StepError};
 
 /// Fixed step of the explicit Euler integrator [s].
 pub const SOLVER_STEP: f64 = 0.1;
@@ -59,23 +59,13 @@ impl Dahlquist {
 
 impl Model for Dahlquist {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Dahlquist",
-            model_identifier: "Dahlquist",
-            description: "Dahlquist test equation der(x) = -k*x (FMI Reference FMU, explicit Euler, step 0.1 s)",
-            author: "",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(10.0),
-                tolerance: None,
-                step_size: Some(0.1),
-            },
-            direct_feedthrough: false,
-            provides_directional_derivative: true,
-        }
+        ModelInfo::new(
+            "Dahlquist",
+            "Dahlquist",
+            "Dahlquist test equation der(x) = -k*x (FMI Reference FMU, explicit Euler, step 0.1 s)",
+            env!("CARGO_PKG_VERSION"),
+        )
+        .experiment(0.0, 10.0, 0.1)
     }
 
     fn declare(d: &mut Declarer<Self>) {

@@ -60,7 +60,7 @@
 
 #![deny(unsafe_code)]
 
-use fmu_core::{Declarer, DefaultExperiment, Initial, Model, ModelInfo, StepError, Variability};
+use fmu_core::{Declarer, Initial, Model, ModelInfo, StepError, Variability};
 
 /// Items of the `Option` enumeration type.
 pub const OPTIONS: &[(&str, &str)] = &[
@@ -205,23 +205,10 @@ impl Feedthrough {
 
 impl Model for Feedthrough {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Feedthrough",
-            model_identifier: "Feedthrough",
-            description: "Every FMI 2.0 type from input to output (direct feedthrough) and every legal causality/variability/initial combination",
-            author: "",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(2.0),
-                tolerance: None,
-                step_size: Some(0.1),
-            },
-            direct_feedthrough: true,
-            provides_directional_derivative: false,
-        }
+        ModelInfo::new("Feedthrough", "Feedthrough", "Every FMI 2.0 type from input to output (direct feedthrough) and every legal causality/variability/initial combination", env!("CARGO_PKG_VERSION"))
+            .experiment(0.0, 2.0, 0.1)
+            .direct_feedthrough()
+            .without_directional_derivatives()
     }
 
     fn declare(d: &mut Declarer<Self>) {

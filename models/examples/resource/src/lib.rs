@@ -11,7 +11,7 @@
 
 #![deny(unsafe_code)]
 
-use fmu_core::{Declarer, DefaultExperiment, InstanceContext, Model, ModelInfo, StepError};
+use fmu_core::{Declarer, InstanceContext, Model, ModelInfo, StepError};
 
 /// The file read from the resources folder.
 pub const FILE_NAME: &str = "y.txt";
@@ -30,24 +30,14 @@ pub fn first_char_code(text: &str) -> i32 {
 
 impl Model for Resource {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Resource",
-            model_identifier: "Resource",
-            description:
-                "Outputs the first character code of resources/y.txt, read at instantiation",
-            author: "",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(1.0),
-                tolerance: None,
-                step_size: Some(0.1),
-            },
-            direct_feedthrough: false,
-            provides_directional_derivative: false,
-        }
+        ModelInfo::new(
+            "Resource",
+            "Resource",
+            "Outputs the first character code of resources/y.txt, read at instantiation",
+            env!("CARGO_PKG_VERSION"),
+        )
+        .experiment(0.0, 1.0, 0.1)
+        .without_directional_derivatives()
     }
 
     fn declare(d: &mut Declarer<Self>) {

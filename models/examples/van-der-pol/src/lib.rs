@@ -16,7 +16,7 @@
 
 #![deny(unsafe_code)]
 
-use fmu_core::{Declarer, DefaultExperiment, Initial, Model, ModelInfo, StepError};
+use fmu_core::{Declarer, Initial, Model, ModelInfo, StepError};
 
 /// Fixed step of the explicit Euler integrator [s] (the Reference FMU's
 /// `FIXED_SOLVER_STEP`).
@@ -74,24 +74,13 @@ impl VanDerPol {
 
 impl Model for VanDerPol {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "VanDerPol",
-            model_identifier: "VanDerPol",
-            description:
-                "Van der Pol oscillator (FMI Reference FMU equations, explicit Euler, step 0.01 s)",
-            author: "",
-            version: env!("CARGO_PKG_VERSION"),
-            copyright: "",
-            license: "MIT OR Apache-2.0",
-            default_experiment: DefaultExperiment {
-                start_time: Some(0.0),
-                stop_time: Some(20.0),
-                tolerance: None,
-                step_size: Some(0.01),
-            },
-            direct_feedthrough: false,
-            provides_directional_derivative: true,
-        }
+        ModelInfo::new(
+            "VanDerPol",
+            "VanDerPol",
+            "Van der Pol oscillator (FMI Reference FMU equations, explicit Euler, step 0.01 s)",
+            env!("CARGO_PKG_VERSION"),
+        )
+        .experiment(0.0, 20.0, 0.01)
     }
 
     fn declare(d: &mut Declarer<Self>) {
