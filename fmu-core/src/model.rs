@@ -199,11 +199,11 @@ impl<M> VarDecl<M> {
 
     /// Whether the modelDescription carries a start value for this variable.
     pub fn has_start(&self) -> bool {
-        matches!(
+        model_description::validate::start_required(
+            self.causality,
+            self.variability,
             self.effective_initial(),
-            Some(Initial::Exact) | Some(Initial::Approx)
-        ) || matches!(self.causality, Causality::Input | Causality::Parameter)
-            || self.variability == Variability::Constant
+        )
     }
 }
 

@@ -207,6 +207,25 @@ pub fn allowed_initials(c: Causality, v: Variability) -> &'static [Initial] {
     }
 }
 
+/// Whether a variable with causality `c`, variability `v` and effective
+/// initial `initial` must carry a start value (FMI 2.0 §2.2.7): initial
+/// exact or approx, an input, a parameter or a constant — unless initial is
+/// calculated or the variable is the independent one, where a start is
+/// forbidden.
+pub fn start_required(c: Causality, v: Variability, initial: Option<Initial>) -> bool {
+    let (required, forbidden) = start_rule(c, v, initial);
+    required && !forbidden
+}
+
+/// The two halves of the start-value rule: (required, forbidden).
+fn start_rule(c: Causality, v: Variability, initial: Option<Initial>) -> (bool, bool) {
+    let required = matches!(initial, Some(Initial::Exact | Initial::Approx))
+        || matches!(c, Causality::Input | Causality::Parameter)
+        || v == Variability::Constant;
+    let forbidden = initial == Some(Initial::Calculated) || c == Causality::Independent;
+    (required, forbidden)
+}
+
 /// The value of `initial` when the attribute is absent (§2.2.7); `None` where
 /// `initial` is not defined (inputs, independent, illegal combinations).
 pub fn default_initial(c: Causality, v: Variability) -> Option<Initial> {
@@ -888,10 +907,7 @@ impl<'a> Validator<'a> {
             }
 
             let eff = effective_initial(v);
-            let required = matches!(eff, Some(Initial::Exact | Initial::Approx))
-                || matches!(c, Causality::Input | Causality::Parameter)
-                || var == Variability::Constant;
-            let forbidden = eff == Some(Initial::Calculated) || c == Causality::Independent;
+            let (required, forbidden) = start_rule(c, var, eff);
             if required && !forbidden && !v.has_start() {
                 self.report(
                     Rule::MissingStart,
