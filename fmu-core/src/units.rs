@@ -28,7 +28,16 @@ const SI: &[(&str, [i32; 8])] = &[
     ("A", [0, 0, 0, 1, 0, 0, 0, 0]),
     ("Ohm", [1, 2, -3, -2, 0, 0, 0, 0]),
     ("W/m2", [1, 0, -3, 0, 0, 0, 0, 0]),
+    ("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
+    ("N.m/A", [1, 2, -2, -1, 0, 0, 0, 0]),
+    ("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1]),
+    ("C", [0, 0, 1, 1, 0, 0, 0, 0]),
 ];
+
+/// Units that are a multiple of an SI unit: `(name, exponents, factor)`,
+/// value in SI = factor · value (FMI's `BaseUnit factor`). For parameters
+/// that users state in that unit by convention (a UTC hour of day).
+const SCALED: &[(&str, [i32; 8], f64)] = &[("h", [0, 0, 1, 0, 0, 0, 0, 0], 3600.0)];
 
 /// `(unit, display unit, factor, offset)`: display = factor · value + offset.
 const DISPLAY: &[(&str, &str, f64, f64)] = &[
@@ -48,12 +57,21 @@ const DISPLAY: &[(&str, &str, f64, f64)] = &[
     ("W", "kW", 1e-3, 0.0),
     ("s", "min", 1.0 / 60.0, 0.0),
     ("s", "h", 1.0 / 3600.0, 0.0),
+    ("C", "A.h", 1.0 / 3600.0, 0.0),
+    ("J", "W.h", 1.0 / 3600.0, 0.0),
+    ("J", "kW.h", 1.0 / 3.6e6, 0.0),
 ];
 
 /// The definition of `name` with the display units listed in `display`
 /// (only those actually used, in table order), or `None` if unknown.
 pub fn unit_definition(name: &str, display: &[&str]) -> Option<Unit> {
-    let (_, e) = SI.iter().find(|(n, _)| *n == name)?;
+    let (e, factor) = match SI.iter().find(|(n, _)| *n == name) {
+        Some((_, e)) => (e, 1.0),
+        None => SCALED
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, e, f)| (e, *f))?,
+    };
     Some(Unit {
         name: name.to_string(),
         base_unit: Some(BaseUnit {
@@ -65,7 +83,7 @@ pub fn unit_definition(name: &str, display: &[&str]) -> Option<Unit> {
             mol: e[5],
             cd: e[6],
             rad: e[7],
-            factor: 1.0,
+            factor,
             offset: 0.0,
         }),
         display_units: DISPLAY
@@ -109,6 +127,11 @@ mod tests {
         let n = unit_definition("N", &[]).unwrap().base_unit.unwrap();
         assert_eq!((n.kg, n.m, n.s), (1, 1, -2));
         assert!(unit_definition("furlong", &[]).is_none());
+        // An hour is 3600 s: BaseUnit s=1 with factor 3600.
+        let h = unit_definition("h", &[]).unwrap().base_unit.unwrap();
+        assert_eq!((h.s, h.factor), (1, 3600.0));
+        let ah = DISPLAY.iter().find(|r| r.1 == "A.h").unwrap();
+        assert!((ah.2 * 3600.0 - 1.0).abs() < 1e-15);
         assert_eq!(
             unit_definition("m", &["ft"]).unwrap().display_units.len(),
             1

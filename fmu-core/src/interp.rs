@@ -1,0 +1,443 @@
+//! C¹ table interpolation (DESIGN.md §5: tables are interpolated with C¹ or
+//! better schemes, never piecewise-linearly, so that no co-simulation output
+//! has a kink a master's step-size or a finite-difference Jacobian trips on).
+//!
+//! - [`Hermite1`]: one-dimensional monotone cubic Hermite interpolation, the
+//!   node slopes chosen by Fritsch–Carlson (F. N. Fritsch, R. E. Carlson,
+//!   "Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17, 1980)
+//!   in the harmonic-mean form of Fritsch–Butland. Monotone data give a
+//!   monotone curve, without overshoot.
+//! - [`Bicubic`]: two-dimensional bicubic Hermite interpolation on a
+//!   rectangular grid, with node derivatives `f_x`, `f_y` (Fritsch–Carlson
+//!   along each grid line) and `f_xy` (Fritsch–Carlson of `f_x` along y).
+//!   Because every derivative is a fixed property of its node, the surface is
+//!   C¹ across cell boundaries whatever the data.
+//!
+//! Outside the grid both continue linearly with the boundary slope (C¹ at the
+//! boundary, never the runaway of a cubic extrapolation).
+//!
+//! The tables are fixed-size arrays (`Copy`): a model that holds one is
+//! cloned before every step (for rollback) without a heap allocation.
+//! Finding a query's cell is a search, not a switch between formulas: the
+//! interpolant is one C¹ function over the whole line or plane.
+
+/// Fritsch–Carlson (Fritsch–Butland) slopes for strictly increasing `x`.
+///
+/// Interior nodes: the weighted harmonic mean of the two secant slopes when
+/// they have the same sign, else 0 (a local extremum stays flat, which keeps
+/// monotone data monotone). End nodes: the one-sided three-point slope,
+/// limited so that it keeps the sign of the first secant and at most three
+/// times its size. `x.len() == y.len() == d.len() >= 2`.
+pub fn monotone_slopes(x: &[f64], y: &[f64], d: &mut [f64]) {
+    let n = x.len();
+    debug_assert!(n >= 2 && y.len() == n && d.len() == n);
+    let secant = |i: usize| (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+    if n == 2 {
+        let s = secant(0);
+        d[0] = s;
+        d[1] = s;
+        return;
+    }
+    for i in 1..n - 1 {
+        let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+        let (s0, s1) = (secant(i - 1), secant(i));
+        d[i] = if s0 * s1 > 0.0 {
+            // Fritsch–Butland weights: w1 = 2h1 + h0 on s0, w2 = h1 + 2h0 on s1.
+            let (w1, w2) = (2.0 * h1 + h0, h1 + 2.0 * h0);
+            (w1 + w2) / (w1 / s0 + w2 / s1)
+        } else {
+            0.0
+        };
+    }
+    let end = |h0: f64, h1: f64, s0: f64, s1: f64| {
+        // Three-point (non-centred) slope at the end node next to secant s0.
+        let m = ((2.0 * h0 + h1) * s0 - h0 * s1) / (h0 + h1);
+        if m * s0 <= 0.0 {
+            0.0
+        } else if s0 * s1 < 0.0 && m.abs() > 3.0 * s0.abs() {
+            3.0 * s0
+        } else {
+            m
+        }
+    };
+    d[0] = end(x[1] - x[0], x[2] - x[1], secant(0), secant(1));
+    d[n - 1] = end(
+        x[n - 1] - x[n - 2],
+        x[n - 2] - x[n - 3],
+        secant(n - 2),
+        secant(n - 3),
+    );
+}
+
+/// The cell `i` with `x[i] <= q < x[i+1]` (clamped to the first/last cell).
+#[inline]
+fn cell(x: &[f64], q: f64) -> usize {
+    let n = x.len();
+    // partition_point: number of nodes <= q (NaN compares false: cell 0).
+    let k = x.partition_point(|&xi| xi <= q);
+    k.clamp(1, n - 1) - 1
+}
+
+/// Cubic Hermite basis at `t ∈ [0, 1]` for a cell of width `h`:
+/// `(h00, h10·h, h01, h11·h)` multiplying `(y0, d0, y1, d1)`, and their
+/// derivatives with respect to the argument (divided by `h`).
+#[inline]
+fn basis(t: f64, h: f64) -> ([f64; 4], [f64; 4]) {
+    let t2 = t * t;
+    let t3 = t2 * t;
+    let v = [
+        2.0 * t3 - 3.0 * t2 + 1.0,
+        (t3 - 2.0 * t2 + t) * h,
+        -2.0 * t3 + 3.0 * t2,
+        (t3 - t2) * h,
+    ];
+    let dv = [
+        (6.0 * t2 - 6.0 * t) / h,
+        3.0 * t2 - 4.0 * t + 1.0,
+        (-6.0 * t2 + 6.0 * t) / h,
+        3.0 * t2 - 2.0 * t,
+    ];
+    (v, dv)
+}
+
+/// Where a query falls: the cell, its Hermite basis, and the distance beyond
+/// the grid (0 inside) along which the boundary value continues linearly.
+#[derive(Clone, Copy)]
+struct Locate {
+    i: usize,
+    v: [f64; 4],
+    dv: [f64; 4],
+    beyond: f64,
+}
+
+#[inline]
+fn locate(x: &[f64], q: f64) -> Locate {
+    let n = x.len();
+    let (lo, hi) = (x[0], x[n - 1]);
+    let qc = q.clamp(lo, hi);
+    let qc = if q.is_nan() { q } else { qc };
+    let i = cell(x, qc);
+    let h = x[i + 1] - x[i];
+    let (v, dv) = basis((qc - x[i]) / h, h);
+    Locate {
+        i,
+        v,
+        dv,
+        beyond: q - qc,
+    }
+}
+
+/// Checks a grid: at least two finite, strictly increasing nodes.
+fn check_grid(what: &str, x: &[f64]) -> Result<(), String> {
+    if x.len() < 2 {
+        return Err(format!("{what}: needs at least 2 nodes, has {}", x.len()));
+    }
+    if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+        return Err(format!("{what}: node {v} is not finite"));
+    }
+    if let Some(w) = x.windows(2).find(|w| w[1] <= w[0]) {
+        return Err(format!(
+            "{what}: nodes must increase strictly, but {} is followed by {}",
+            w[0], w[1]
+        ));
+    }
+    Ok(())
+}
+
+fn check_values(what: &str, y: &[f64]) -> Result<(), String> {
+    match y.iter().position(|v| !v.is_finite()) {
+        Some(k) => Err(format!("{what}: value {} at index {k} is not finite", y[k])),
+        None => Ok(()),
+    }
+}
+
+/// A one-dimensional monotone cubic Hermite interpolant on `N` nodes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hermite1<const N: usize> {
+    x: [f64; N],
+    y: [f64; N],
+    d: [f64; N],
+}
+
+impl<const N: usize> Hermite1<N> {
+    /// The interpolant through `(x[i], y[i])`; `x` strictly increasing,
+    /// everything finite, `N >= 2`.
+    pub fn new(x: [f64; N], y: [f64; N]) -> Result<Self, String> {
+        check_grid("table grid", &x)?;
+        check_values("table values", &y)?;
+        let mut d = [0.0; N];
+        monotone_slopes(&x, &y, &mut d);
+        Ok(Hermite1 { x, y, d })
+    }
+
+    /// The nodes.
+    pub fn nodes(&self) -> &[f64; N] {
+        &self.x
+    }
+
+    /// Value and first derivative at `q`.
+    pub fn eval_with_slope(&self, q: f64) -> (f64, f64) {
+        let l = locate(&self.x, q);
+        let i = l.i;
+        let c = [self.y[i], self.d[i], self.y[i + 1], self.d[i + 1]];
+        let f: f64 = (0..4).map(|k| l.v[k] * c[k]).sum();
+        let df: f64 = (0..4).map(|k| l.dv[k] * c[k]).sum();
+        (f + df * l.beyond, df)
+    }
+
+    /// Value at `q` (linear continuation outside the grid).
+    pub fn eval(&self, q: f64) -> f64 {
+        self.eval_with_slope(q).0
+    }
+}
+
+/// A bicubic Hermite interpolant on an `NX × NY` grid, `z[i][j] = f(x[i], y[j])`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bicubic<const NX: usize, const NY: usize> {
+    x: [f64; NX],
+    y: [f64; NY],
+    z: [[f64; NY]; NX],
+    zx: [[f64; NY]; NX],
+    zy: [[f64; NY]; NX],
+    zxy: [[f64; NY]; NX],
+}
+
+impl<const NX: usize, const NY: usize> Bicubic<NX, NY> {
+    /// The interpolant of `z` on the grid `x × y` (both strictly increasing,
+    /// at least 2 nodes each, everything finite).
+    pub fn new(x: [f64; NX], y: [f64; NY], z: [[f64; NY]; NX]) -> Result<Self, String> {
+        check_grid("table grid x", &x)?;
+        check_grid("table grid y", &y)?;
+        for row in &z {
+            check_values("table values", row)?;
+        }
+        let mut zx = [[0.0; NY]; NX];
+        let mut zy = [[0.0; NY]; NX];
+        let mut zxy = [[0.0; NY]; NX];
+        let (mut col, mut dcol) = ([0.0; NX], [0.0; NX]);
+        for j in 0..NY {
+            for i in 0..NX {
+                col[i] = z[i][j];
+            }
+            monotone_slopes(&x, &col, &mut dcol);
+            for i in 0..NX {
+                zx[i][j] = dcol[i];
+            }
+        }
+        for i in 0..NX {
+            monotone_slopes(&y, &z[i], &mut zy[i]);
+            monotone_slopes(&y, &zx[i], &mut zxy[i]);
+        }
+        Ok(Bicubic {
+            x,
+            y,
+            z,
+            zx,
+            zy,
+            zxy,
+        })
+    }
+
+    /// Value and gradient `(f, ∂f/∂x, ∂f/∂y)` at `(qx, qy)`; linear
+    /// continuation with the boundary gradient outside the grid.
+    pub fn eval_with_gradient(&self, qx: f64, qy: f64) -> (f64, f64, f64) {
+        let lx = locate(&self.x, qx);
+        let ly = locate(&self.y, qy);
+        let (i, j) = (lx.i, ly.i);
+        // Hermite data at the four corners: value, d/dx, d/dy, d²/dxdy.
+        let mut f = 0.0;
+        let mut fx = 0.0;
+        let mut fy = 0.0;
+        let mut fxy = 0.0;
+        for (a, di) in [(0usize, 0usize), (2, 1)] {
+            for (b, dj) in [(0usize, 0usize), (2, 1)] {
+                let (ii, jj) = (i + di, j + dj);
+                // Coefficient of basis x[a or a+1] × basis y[b or b+1].
+                let c = [
+                    (a, b, self.z[ii][jj]),
+                    (a + 1, b, self.zx[ii][jj]),
+                    (a, b + 1, self.zy[ii][jj]),
+                    (a + 1, b + 1, self.zxy[ii][jj]),
+                ];
+                for (p, q, v) in c {
+                    f += lx.v[p] * ly.v[q] * v;
+                    fx += lx.dv[p] * ly.v[q] * v;
+                    fy += lx.v[p] * ly.dv[q] * v;
+                    fxy += lx.dv[p] * ly.dv[q] * v;
+                }
+            }
+        }
+        // Outside: f(q) = f(q_c) + ∇f(q_c)·(q − q_c) (the cross term keeps ∂f/∂y
+        // continuous when only x is beyond, and vice versa).
+        let value = f + fx * lx.beyond + fy * ly.beyond + fxy * lx.beyond * ly.beyond;
+        (value, fx + fxy * ly.beyond, fy + fxy * lx.beyond)
+    }
+
+    /// Value at `(qx, qy)`.
+    pub fn eval(&self, qx: f64, qy: f64) -> f64 {
+        self.eval_with_gradient(qx, qy).0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hermite_reproduces_nodes_and_lines() {
+        let t = Hermite1::new([0.0, 1.0, 3.0, 4.0], [1.0, 3.0, 7.0, 9.0]).unwrap();
+        for (x, y) in [(0.0, 1.0), (1.0, 3.0), (3.0, 7.0), (4.0, 9.0)] {
+            assert_eq!(t.eval(x), y);
+        }
+        // Data on a straight line: the interpolant is that line, also outside.
+        for x in [-2.0, 0.3, 2.2, 3.9, 6.0] {
+            assert!((t.eval(x) - (1.0 + 2.0 * x)).abs() < 1e-14, "{x}");
+            assert!((t.eval_with_slope(x).1 - 2.0).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn monotone_data_give_a_monotone_curve_without_overshoot() {
+        // A steep step in otherwise flat data: cubic splines overshoot here.
+        let x = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0];
+        let y = [0.0, 0.0, 0.1, 5.0, 5.0, 5.1];
+        let t = Hermite1::new(x, y).unwrap();
+        let mut last = f64::NEG_INFINITY;
+        for k in 0..=5000 {
+            let q = k as f64 * 1e-3;
+            let v = t.eval(q);
+            assert!(v >= last - 1e-15, "not monotone at {q}");
+            assert!((-1e-15..=5.1 + 1e-15).contains(&v), "overshoot {v} at {q}");
+            last = v;
+        }
+    }
+
+    #[test]
+    fn hermite_is_c1_across_nodes_and_grid_ends() {
+        let x = [0.0, 0.5, 1.5, 2.0, 4.0];
+        let y = [3.0, 1.0, 2.0, -1.0, 0.5];
+        let t = Hermite1::new(x, y).unwrap();
+        let e = 1e-9;
+        for &q in x.iter() {
+            let (l, r) = (t.eval_with_slope(q - e), t.eval_with_slope(q + e));
+            assert!((l.0 - r.0).abs() < 1e-7, "value jumps at {q}");
+            assert!(
+                (l.1 - r.1).abs() < 1e-6,
+                "slope jumps at {q}: {} {}",
+                l.1,
+                r.1
+            );
+        }
+        // The slope is the derivative of the value (central differences).
+        for k in 0..80 {
+            let q = -0.5 + k as f64 * 0.0627;
+            let fd = (t.eval(q + 1e-6) - t.eval(q - 1e-6)) / 2e-6;
+            assert!((fd - t.eval_with_slope(q).1).abs() < 1e-5, "{q}");
+        }
+    }
+
+    #[test]
+    fn bad_tables_are_refused_with_a_reason() {
+        let e = Hermite1::new([0.0, 1.0, 1.0], [0.0, 1.0, 2.0]).unwrap_err();
+        assert!(e.contains("increase strictly"), "{e}");
+        let e = Hermite1::new([0.0, 1.0], [0.0, f64::NAN]).unwrap_err();
+        assert!(e.contains("not finite"), "{e}");
+        let e = Hermite1::new([0.0], [0.0]).unwrap_err();
+        assert!(e.contains("at least 2"), "{e}");
+        let e = Bicubic::new([0.0, 1.0], [1.0, 0.0], [[0.0; 2]; 2]).unwrap_err();
+        assert!(e.contains("grid y"), "{e}");
+    }
+
+    #[test]
+    fn nan_queries_give_nan_not_a_panic() {
+        let t = Hermite1::new([0.0, 1.0, 2.0], [0.0, 1.0, 4.0]).unwrap();
+        assert!(t.eval(f64::NAN).is_nan());
+        let b = Bicubic::new([0.0, 1.0], [0.0, 1.0], [[0.0, 1.0], [1.0, 2.0]]).unwrap();
+        assert!(b.eval(f64::NAN, 0.5).is_nan());
+        assert!(b.eval(0.5, f64::NAN).is_nan());
+    }
+
+    /// `f(x, y) = 1 + 2x − 3y + 0.5xy` is reproduced exactly by a bicubic
+    /// Hermite patch (its node derivatives are exact for bilinear data).
+    #[test]
+    fn bicubic_reproduces_bilinear_functions_inside_and_outside() {
+        let f = |x: f64, y: f64| 1.0 + 2.0 * x - 3.0 * y + 0.5 * x * y;
+        let x = [0.0, 0.5, 2.0, 3.0];
+        let y = [-1.0, 0.0, 1.0];
+        let mut z = [[0.0; 3]; 4];
+        for i in 0..4 {
+            for j in 0..3 {
+                z[i][j] = f(x[i], y[j]);
+            }
+        }
+        let b = Bicubic::new(x, y, z).unwrap();
+        for &(qx, qy) in &[
+            (0.1, -0.7),
+            (1.3, 0.2),
+            (2.9, 0.99),
+            (-1.0, 0.5),
+            (4.0, 2.0),
+        ] {
+            let (v, gx, gy) = b.eval_with_gradient(qx, qy);
+            assert!((v - f(qx, qy)).abs() < 1e-12, "{qx} {qy}: {v}");
+            assert!((gx - (2.0 + 0.5 * qy)).abs() < 1e-12);
+            assert!((gy - (-3.0 + 0.5 * qx)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn bicubic_is_c1_across_cells_and_boundaries() {
+        let x = [0.0, 1.0, 2.0, 4.0];
+        let y = [0.0, 0.5, 1.5];
+        let z = [
+            [1.0, 2.0, 0.5],
+            [0.0, 3.0, 1.0],
+            [2.0, -1.0, 0.0],
+            [1.0, 1.0, 4.0],
+        ];
+        let b = Bicubic::new(x, y, z).unwrap();
+        let e = 1e-8;
+        for &qx in &[0.0, 1.0, 2.0, 4.0] {
+            for k in 0..=20 {
+                let qy = -0.2 + k as f64 * 0.09;
+                let (l, r) = (
+                    b.eval_with_gradient(qx - e, qy),
+                    b.eval_with_gradient(qx + e, qy),
+                );
+                assert!((l.0 - r.0).abs() < 1e-6);
+                assert!(
+                    (l.1 - r.1).abs() < 1e-5,
+                    "df/dx jumps at x = {qx}, y = {qy}"
+                );
+                assert!(
+                    (l.2 - r.2).abs() < 1e-5,
+                    "df/dy jumps at x = {qx}, y = {qy}"
+                );
+            }
+        }
+        for &qy in &[0.0, 0.5, 1.5] {
+            for k in 0..=20 {
+                let qx = -0.3 + k as f64 * 0.23;
+                let (l, r) = (
+                    b.eval_with_gradient(qx, qy - e),
+                    b.eval_with_gradient(qx, qy + e),
+                );
+                assert!((l.0 - r.0).abs() < 1e-6);
+                assert!(
+                    (l.1 - r.1).abs() < 1e-5,
+                    "df/dx jumps at x = {qx}, y = {qy}"
+                );
+                assert!(
+                    (l.2 - r.2).abs() < 1e-5,
+                    "df/dy jumps at x = {qx}, y = {qy}"
+                );
+            }
+        }
+        // Nodes are reproduced.
+        for i in 0..4 {
+            for j in 0..3 {
+                assert!((b.eval(x[i], y[j]) - z[i][j]).abs() < 1e-14);
+            }
+        }
+    }
+}
