@@ -126,8 +126,10 @@ pub fn smooth_sign(x: f64, w: f64) -> f64 {
 ///
 /// `smooth_clamp(x, lo, hi, w) = lo + softplus(x − lo, w) − softplus(x − hi, w)`
 /// `= hi − softplus(hi − x, w) + softplus(lo − x, w)`
-/// (the second form is used above the midpoint so that far-out arguments do
-/// not cancel).
+/// `= x + softplus(lo − x, w) − softplus(x − hi, w)`
+/// (the form anchored at the nearest of `lo`, `x`, `hi` is evaluated, so
+/// that far-out arguments do not cancel and `x` well inside comes back
+/// exactly).
 ///
 /// Strictly increasing (slope `logistic(x−lo) − logistic(x−hi) ∈ (0, 1)`),
 /// always strictly inside `(lo, hi)`, approaches `lo` / `hi` exponentially
@@ -141,10 +143,14 @@ pub fn smooth_clamp(x: f64, lo: f64, hi: f64, w: f64) -> f64 {
     if w.is_nan() || w <= 0.0 {
         return x.max(lo).min(hi);
     }
-    if x <= lo + 0.5 * (hi - lo) {
+    if x < lo {
         lo + softplus(x - lo, w) - softplus(x - hi, w)
-    } else {
+    } else if x > hi {
         hi - softplus(hi - x, w) + softplus(lo - x, w)
+    } else {
+        // Inside: x minus two small corrections, so that x far from both
+        // ends comes back exactly (and 0 stays 0 for symmetric limits).
+        x + (softplus(lo - x, w) - softplus(x - hi, w))
     }
 }
 
@@ -272,6 +278,11 @@ mod tests {
             );
             assert!(close(smooth_clamp(0.5, lo, hi, w), 0.5, 1e-12));
         }
+        // Well inside, x comes back exactly: a motor at zero torque command
+        // draws exactly zero current (no e-45 residue of lo + (x − lo)).
+        assert_eq!(smooth_clamp(0.0, -25.0, 25.0, 0.25), 0.0);
+        assert_eq!(smooth_clamp(3.0, -25.0, 25.0, 0.25), 3.0);
+        assert_eq!(smooth_clamp(-1e-300, -25.0, 25.0, 0.25), -1e-300);
         assert_eq!(smooth_step(0.0, 0.0, 1.0), 0.0);
         assert_eq!(smooth_step(1.0, 0.0, 1.0), 1.0);
         assert_eq!(smooth_step(0.5, 0.0, 1.0), 0.5);
