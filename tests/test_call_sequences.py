@@ -226,6 +226,9 @@ STEP_FAILED_RECIPES = {
     # anti-windup drives the α integrator to +inf: "controller state 0 would
     # become inf", discarded
     "Autopilot": dict(params={}, inputs={"flightPathAngle": 1.7e308}, h=0.01, n=1),
+    # 25 N·m on the left motor for a day, from 00:00 UTC: battery 1 runs
+    # empty in the night, "battery 1 (left fuselage) would be empty", discarded
+    "ElhaspaEnergy": dict(params={}, inputs={"motorTorqueCommand[1]": 25.0}, h=86400.0, n=1),
 }
 # error: a model failure. "exit": fmi2ExitInitializationMode fails;
 # "step": a step fails with fmi2Error.
@@ -239,6 +242,9 @@ ERROR_RECIPES = {
     "Powertrain": dict(params={"solverStep": 2.0}, at="exit"),
     # alphaMin above alphaMax (0.17 rad): the parameter check in initialize() fails
     "Autopilot": dict(params={"alphaMin": 0.2}, at="exit"),
+    # chargeTaperStart = 1 leaves no room for the charge taper: the parameter
+    # check in initialize() fails
+    "ElhaspaEnergy": dict(params={"chargeTaperStart": 1.0}, at="exit"),
 }
 RECIPES = {"stepFailed": STEP_FAILED_RECIPES, "error": ERROR_RECIPES}
 
@@ -254,6 +260,7 @@ UNREACHABLE: dict[str, dict[str, str]] = {
     "PointMass": {},  # every state has a recipe
     "Powertrain": {},  # every state has a recipe
     "Autopilot": {},  # every state has a recipe
+    "ElhaspaEnergy": {},  # every state has a recipe
     "Feedthrough": {"error": _NO_MODEL_FAILURE},
     "VanDerPol": {"error": _NO_MODEL_FAILURE},
     "Dahlquist": {"error": _NO_MODEL_FAILURE},
@@ -296,6 +303,10 @@ NON_FINITE_RECIPES = {
 # be provoked, with the reason; confirmed by
 # test_no_non_finite_value_can_be_provoked.
 NO_NON_FINITE = {
+    "ElhaspaEnergy": "its outputs are stored only after the whole bus is solved: an overflow "
+                     "(a shaft speed of 1e300 asks the battery for inf W) is refused with "
+                     "fmi2Error and the reason, and the parameter checks refuse absurd data, "
+                     "so every Real keeps its last finite value",
     "Resource": "its only Real is time (independent) and nothing is settable: every Real "
                 "stays finite",
 }
