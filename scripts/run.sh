@@ -5,7 +5,9 @@
 #    with both control laws: out/mission_siso.csv, out/mission_tecs.csv,
 #    out/mission.png;
 #  - fly PointMass alone (trimmed cruise, 1000 m climb, 90 degree turn):
-#    out/pointmass_flight.csv, out/pointmass_flight.png.
+#    out/pointmass_flight.csv, out/pointmass_flight.png;
+#  - ELHASPA's 24-hour energy balance at 15 km (ElhaspaEnergy, 10 s steps):
+#    out/elhaspa_energy.png, out/elhaspa_energy.json, one CSV per date.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -13,3 +15,4 @@ source scripts/env.sh
 cargo run --release -q -p fmu-export -- build --all
 python -m scripts.mission.run --fmu-dir "$FMU_DIR" --out out
 python scripts/fly_pointmass.py --fmu "$FMU_DIR/PointMass.fmu" --out out
+python -m scripts.elhaspa.energy_balance --fmu-dir "$FMU_DIR" --out out

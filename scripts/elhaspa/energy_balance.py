@@ -1,0 +1,420 @@
+"""ELHASPA's 24-hour energy balance (issue 5, seed 000 §4.1–4.2) with fmpy
+as the master of the ElhaspaEnergy FMU.
+
+    python -m scripts.elhaspa.energy_balance --fmu-dir target/fmu --out out
+        [--step 10] [--dates 2013-06-21,2013-12-21]
+
+ELHASPA circles at 15 km over Oberpfaffenhofen (48.08 N, 11.28 E) from
+00:00 UTC for 24 h. The shaft power for level flight comes from a simple
+parabolic drag polar (FLIGHT below, every value stated); the master turns it
+into the two motors' torque commands at a fixed shaft speed and steps the FMU
+at ``--step`` seconds, holding position, attitude and commands over a step.
+
+For each date it makes two runs:
+
+- *unlimited battery*: the same aircraft with a battery 1000 times larger
+  (and no charge-power limit), so that it never runs empty or full. The
+  chemical energy it gives and takes over the (periodic) day is what a
+  battery must hold: the deepest cyclic draw-down of its cumulative energy
+  is the usable battery energy needed to survive the night, and the
+  day's net energy tells whether any battery suffices at all;
+- *assumed battery*: the FMU's default packs over the periodic day: a first
+  24-h pass from full at 00:00, then passes from the previous pass's final
+  state of charge (a pass that reaches full in the afternoon forgets where it
+  started, so the second agrees with the first). A pass that empties a
+  battery ends the flight: the FMU discards the step that would empty it.
+
+Writes ``elhaspa_energy_<date>.csv`` (assumed battery), ``elhaspa_energy.png``
+(irradiance, solar power, state of charge and saturation over the day, one
+column per date) and ``elhaspa_energy.json`` (the figures), and prints them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import ctypes
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import shutil
+import sys
+
+import fmpy
+from fmpy import calloc, free
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2StepFinishedTYPE)
+
+DEG = math.pi / 180.0
+G0 = 9.80665
+EARTH_RADIUS = 6_371_000.0
+FMI_OK, FMI_WARNING, FMI_DISCARD = 0, 1, 2
+
+
+@dataclasses.dataclass(frozen=True)
+class Flight:
+    """The flight condition and the drag polar (assumptions, ELHASPA's are
+    not public beyond span, area and mass)."""
+
+    mass: float = 100.0              # kg (seed 000)
+    wing_area: float = 25.0          # m² (seed 000)
+    span: float = 23.0               # m (seed 000)
+    cd0: float = 0.015               # zero-lift drag coefficient, whole aircraft
+    oswald: float = 0.9              # span efficiency e
+    cl_straight: float = 1.0         # lift coefficient in straight flight (sets the airspeed)
+    propeller_efficiency: float = 0.8  # shaft → thrust power, fixed-pitch propellers
+    shaft_speed: float = 70.0        # rad/s, both propellers
+    altitude: float = 15_000.0       # m, geometric
+    latitude: float = 48.08          # deg N, circle centre (Oberpfaffenhofen)
+    longitude: float = 11.28         # deg E
+    circle_radius: float = 1000.0    # m
+    pitch: float = -5.0              # deg, body attitude (trim alpha of the body, seed: about -7..-4.5)
+
+    @property
+    def aspect_ratio(self):
+        return self.span ** 2 / self.wing_area
+
+
+def isa_density(h_geometric):
+    """ISA density [kg/m³] for 11–20 km (geometric altitude), isa.md constants."""
+    r0, g0, rgas = 6_356_766.0, 9.80665, 287.05287
+    h = r0 * h_geometric / (r0 + h_geometric)
+    assert 11_000.0 <= h <= 20_000.0, "the polar uses the isothermal layer only"
+    t, p11 = 216.65, 22_632.06
+    p = p11 * math.exp(-g0 * (h - 11_000.0) / (rgas * t))
+    return p / (rgas * t)
+
+
+@dataclasses.dataclass(frozen=True)
+class Trim:
+    airspeed: float   # m/s true
+    bank: float       # rad
+    turn_rate: float  # rad/s
+    lift_coefficient: float
+    drag: float       # N
+    shaft_power: float  # W, both propellers
+
+
+def level_turn(f: Flight) -> Trim:
+    """Constant-altitude circle at the straight-flight airspeed of cl_straight."""
+    rho = isa_density(f.altitude)
+    w = f.mass * G0
+    v = math.sqrt(2 * w / (rho * f.wing_area * f.cl_straight))
+    bank = math.atan(v * v / (G0 * f.circle_radius))
+    q = 0.5 * rho * v * v
+    cl = w / (math.cos(bank) * q * f.wing_area)
+    cd = f.cd0 + cl * cl / (math.pi * f.oswald * f.aspect_ratio)
+    drag = q * f.wing_area * cd
+    return Trim(v, bank, v / f.circle_radius, cl, drag, drag * v / f.propeller_efficiency)
+
+
+@dataclasses.dataclass
+class Run:
+    label: str
+    times: list[float]
+    rows: dict[str, list[float]]
+    ended: str | None  # the FMU's reason when a step was discarded, else None
+    battery_energy: float  # J, the FMU's calculated energy of one full pack
+
+
+OUTPUTS = ["sunElevation", "directIrradiance", "solarPower[1]", "solarPower[2]",
+           "availableSolarPower[1]", "availableSolarPower[2]", "stateOfCharge[1]",
+           "stateOfCharge[2]", "saturation[1]", "saturation[2]", "batteryChemicalPower[1]",
+           "batteryChemicalPower[2]", "motorTorque[1]", "motorTorque[2]", "motorPower[1]",
+           "motorPower[2]", "busVoltage[1]", "busVoltage[2]"]
+
+
+class EnergyFmu:
+    """One extracted ElhaspaEnergy.fmu, instantiated once per run."""
+
+    def __init__(self, path):
+        self.path = pathlib.Path(path)
+        self.md = fmpy.read_model_description(str(self.path))
+        self.unzipdir = fmpy.extract(str(self.path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.start = {v.name: v.start for v in self.md.modelVariables}
+
+    def close(self):
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+    def run(self, label, date, flight: Flight, step, params=None, stop=86_400.0) -> Run:
+        year, month, day = date
+        trim = level_turn(flight)
+        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                        modelIdentifier=self.md.coSimulation.modelIdentifier,
+                        instanceName=label)
+        messages = []
+
+        def logger(env, name, status, category, message):
+            messages.append(message.decode("utf-8", "replace"))
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        cb.stepFinished = fmi2StepFinishedTYPE()
+        fmu.instantiate(callbacks=cb)
+        try:
+            fmu.setupExperiment(startTime=0.0)
+            fmu.setInteger([self.vr["startYear"], self.vr["startMonth"], self.vr["startDay"]],
+                           [year, month, day])
+            p = {"startHourUTC": 0.0, **(params or {})}
+            fmu.setReal([self.vr[k] for k in p], list(p.values()))
+            # Motor torque that delivers the shaft power: P/ω plus the motor's
+            # own friction (its parameters, read from the FMU's start values).
+            c0 = float(self.start["motorFrictionTorque"])
+            c1 = float(self.start["motorFrictionViscous"])
+            om = flight.shaft_speed
+            tau = trim.shaft_power / 2 / om + c0 * om / math.hypot(om, float(
+                self.start["motorFrictionSpeedWidth"])) + c1 * om
+            lat0, lon0 = flight.latitude * DEG, flight.longitude * DEG
+            in_names = ["latitude", "longitude", "altitude", "eulerAngles[1]", "eulerAngles[2]",
+                        "eulerAngles[3]", "motorTorqueCommand[1]", "motorTorqueCommand[2]",
+                        "shaftSpeed[1]", "shaftSpeed[2]"]
+            in_vr = [self.vr[n] for n in in_names]
+
+            def inputs(t):
+                psi = (trim.turn_rate * t) % (2 * math.pi)  # heading, clockwise circle
+                # In a right turn the centre lies 90° right of the heading, so
+                # the aircraft is at bearing psi − 90° from the centre.
+                north = flight.circle_radius * math.cos(psi - math.pi / 2)
+                east = flight.circle_radius * math.sin(psi - math.pi / 2)
+                lat = lat0 + north / EARTH_RADIUS
+                lon = lon0 + east / (EARTH_RADIUS * math.cos(lat0))
+                return [lat, lon, flight.altitude, trim.bank, flight.pitch * DEG, psi,
+                        tau, tau, om, om]
+
+            fmu.setReal(in_vr, inputs(0.0))
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+            battery_energy = fmu.getReal([self.vr["batteryEnergy"]])[0]
+            out_vr = [self.vr[n] for n in OUTPUTS]
+            n = int(round(stop / step))
+            times = [0.0]
+            rows = {k: [v] for k, v in zip(OUTPUTS, fmu.getReal(out_vr))}
+            ended = None
+            # The raw function: fmpy's doStep raises on fmi2Discard, which is
+            # how the FMU reports an empty battery.
+            do_step = fmu._functions["fmi2DoStep"]
+            for i in range(n):
+                t = i * step
+                fmu.setReal(in_vr, inputs(t))
+                status = do_step(fmu.component, t, step, 1)
+                if status == FMI_DISCARD:
+                    ended = messages[-1] if messages else "step discarded"
+                    break
+                if status not in (FMI_OK, FMI_WARNING):
+                    raise RuntimeError(f"fmi2DoStep at t = {t} returned {status}: "
+                                       + "\n".join(messages[-5:]))
+                times.append(t + step)
+                for k, v in zip(OUTPUTS, fmu.getReal(out_vr)):
+                    rows[k].append(v)
+            fmu.terminate()
+        finally:
+            fmu.freeInstance()
+        return Run(label, times, rows, ended, battery_energy)
+
+
+def cumulative(times, power):
+    """Trapezoidal ∫ power dt [J] at every sample."""
+    e = [0.0]
+    for k in range(1, len(times)):
+        e.append(e[-1] + 0.5 * (power[k] + power[k - 1]) * (times[k] - times[k - 1]))
+    return e
+
+
+def cyclic_drawdown(energy_out):
+    """Largest energy a battery must give between a peak and a later trough
+    of its charge over a periodic day: max over t1 ≤ t2 of E(t2) − E(t1) on
+    two back-to-back copies of the day (E: cumulative energy *given*)."""
+    period_gain = energy_out[-1]
+    seq = energy_out + [e + period_gain for e in energy_out[1:]]
+    lowest, worst = math.inf, 0.0
+    for e in seq:
+        lowest = min(lowest, e)
+        worst = max(worst, e - lowest)
+    return worst
+
+
+def analyse(fmu: EnergyFmu, date, flight: Flight, step, battery=None):
+    """The two runs of one date and their figures; ``battery``: parameters
+    that replace the assumed battery's (e.g. ``{"batteryCapacity": …}``)."""
+    battery = dict(battery or {})
+    trim = level_turn(flight)
+    big = float(fmu.start["batteryCapacity"]) * 1000.0
+    unlimited = fmu.run("unlimited", date, flight, step,
+                        params={"batteryCapacity": big, "maxChargePower": 1e9,
+                                "stateOfCharge0[1]": 0.5, "stateOfCharge0[2]": 0.5})
+    if unlimited.ended:
+        raise RuntimeError(f"the unlimited-battery run ended: {unlimited.ended}")
+    t = unlimited.times
+    need, net, solar = [], [], []
+    for k in (1, 2):
+        e_out = cumulative(t, unlimited.rows[f"batteryChemicalPower[{k}]"])
+        need.append(cyclic_drawdown(e_out))
+        net.append(-e_out[-1])
+        solar.append(cumulative(t, unlimited.rows[f"availableSolarPower[{k}]"])[-1])
+    usable = fmu.run("probe", date, flight, step, params=battery, stop=0.0).battery_energy
+    energy_positive = all(n >= 0.0 for n in net)
+    survives = energy_positive and all(d <= usable for d in need)
+    # The assumed battery over the periodic day: a first pass from full at
+    # 00:00, then passes from the previous pass's final state; a pass that
+    # reaches full in the afternoon forgets its start, so two agree. A pass
+    # that empties a battery ends the flight.
+    soc0, passes = 1.0, 0
+    for passes in range(1, 4):
+        assumed = fmu.run("assumed", date, flight, step,
+                          params={**battery, "stateOfCharge0[1]": soc0, "stateOfCharge0[2]": soc0})
+        if assumed.ended:
+            break
+        end = min(assumed.rows["stateOfCharge[1]"][-1], assumed.rows["stateOfCharge[2]"][-1])
+        if abs(end - soc0) < 1e-4:
+            break
+        soc0 = end
+    kwh = 3.6e6
+    figures = {
+        "date": "%04d-%02d-%02d" % date,
+        "airspeed_m_s": trim.airspeed,
+        "bank_deg": trim.bank / DEG,
+        "lift_coefficient": trim.lift_coefficient,
+        "drag_N": trim.drag,
+        "shaft_power_W": trim.shaft_power,
+        "solar_energy_available_kWh": [s / kwh for s in solar],
+        "net_battery_energy_per_day_kWh": [n / kwh for n in net],
+        # Only an energy-positive day has a periodic solution; on a day that
+        # loses energy no battery makes the flight perpetual.
+        "battery_energy_needed_kWh": [d / kwh for d in need] if energy_positive else None,
+        "battery_energy_assumed_kWh": usable / kwh,
+        "survives_the_night": survives,
+        "assumed_run_ended": assumed.ended,
+        "assumed_run_hours": assumed.times[-1] / 3600.0,
+        "assumed_run_pass": passes,
+        "min_state_of_charge": [min(assumed.rows[f"stateOfCharge[{k}]"]) for k in (1, 2)],
+        "max_saturation": [max(assumed.rows[f"saturation[{k}]"]) for k in (1, 2)],
+        "soc_at_start": [assumed.rows[f"stateOfCharge[{k}]"][0] for k in (1, 2)],
+    }
+    return figures, unlimited, assumed
+
+
+def write_csv(run: Run, path):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time"] + OUTPUTS)
+        for i, t in enumerate(run.times):
+            w.writerow([t] + [run.rows[k][i] for k in OUTPUTS])
+
+
+def moving_mean(values, n):
+    """Centred mean over ``n`` samples (shorter at the ends)."""
+    n = max(1, int(n))
+    prefix = [0.0]
+    for v in values:
+        prefix.append(prefix[-1] + v)
+    out = []
+    for i in range(len(values)):
+        a, b = max(0, i - n // 2), min(len(values), i - n // 2 + n)
+        out.append((prefix[b] - prefix[a]) / (b - a))
+    return out
+
+
+def plot(results, path, circle_samples):
+    """Thin lines: every communication point (the circling swings the
+    panels' incidence once per circle); bold: the mean over one circle."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(4, len(results), figsize=(6.5 * len(results), 11), sharex=True,
+                             squeeze=False)
+    for c, (fig_, unlimited, assumed) in enumerate(results):
+        h = [t / 3600 for t in assumed.times]
+        hu = [t / 3600 for t in unlimited.times]
+        ax = axes[0][c]
+        ax.plot(hu, unlimited.rows["directIrradiance"], color="tab:orange")
+        ax.set_ylabel("direct irradiance [W/m²]")
+        ax.set_title(f"{fig_['date']}, 15 km over Oberpfaffenhofen, "
+                     f"{fig_['shaft_power_W']:.0f} W shaft")
+        ax = axes[1][c]
+        for k, col in ((1, "tab:blue"), (2, "tab:red")):
+            side = "left" if k == 1 else "right"
+            avail = unlimited.rows[f"availableSolarPower[{k}]"]
+            used = assumed.rows[f"solarPower[{k}]"]
+            ax.plot(hu, avail, color=col, lw=0.3, alpha=0.25)
+            ax.plot(hu, moving_mean(avail, circle_samples), color=col, lw=1.0, ls="--",
+                    label=f"available, {side} (circle mean)")
+            ax.plot(h, used, color=col, lw=0.3, alpha=0.35)
+            ax.plot(h, moving_mean(used, circle_samples), color=col, lw=1.6,
+                    label=f"used, {side} (circle mean)")
+        ax.set_ylabel("solar power [W]")
+        ax.legend(fontsize=7, loc="upper left")
+        ax = axes[2][c]
+        for k, col in ((1, "tab:blue"), (2, "tab:red")):
+            ax.plot(h, assumed.rows[f"stateOfCharge[{k}]"], color=col,
+                    label="left" if k == 1 else "right")
+        ax.set_ylabel("state of charge [-]")
+        ax.set_ylim(-0.02, 1.02)
+        if fig_["survives_the_night"]:
+            verdict = "survives the night"
+        elif fig_["battery_energy_needed_kWh"] is None:
+            verdict = "does not survive: the day loses %.1f kWh per side (no battery suffices)" % (
+                -min(fig_["net_battery_energy_per_day_kWh"]))
+        else:
+            verdict = "does not survive: needs %.2f kWh per side, has %.2f" % (
+                max(fig_["battery_energy_needed_kWh"]), fig_["battery_energy_assumed_kWh"])
+        ax.text(0.02, 0.05, verdict, transform=ax.transAxes, fontsize=8)
+        ax.legend(fontsize=7, loc="upper right")
+        ax = axes[3][c]
+        for k, col in ((1, "tab:blue"), (2, "tab:red")):
+            sat = assumed.rows[f"saturation[{k}]"]
+            ax.plot(h, sat, color=col, lw=0.3, alpha=0.35)
+            ax.plot(h, moving_mean(sat, circle_samples), color=col, lw=1.6,
+                    label=("left" if k == 1 else "right") + " (circle mean)")
+        ax.set_ylabel("saturation [-]")
+        ax.set_xlabel("time [h UTC]")
+        ax.set_xlim(0, 24)
+        ax.legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu-dir", default=os.environ.get("FMU_DIR", "target/fmu"))
+    ap.add_argument("--out", default="out")
+    ap.add_argument("--step", type=float, default=10.0, help="communication step [s]")
+    ap.add_argument("--dates", default="2013-06-21,2013-12-21")
+    args = ap.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    flight = Flight()
+    trim = level_turn(flight)
+    print(f"ELHASPA at {flight.altitude / 1000:.0f} km: V = {trim.airspeed:.2f} m/s TAS, "
+          f"circle R = {flight.circle_radius:.0f} m, bank {trim.bank / DEG:.2f} deg, "
+          f"CL = {trim.lift_coefficient:.3f}, D = {trim.drag:.1f} N, "
+          f"shaft power {trim.shaft_power:.0f} W (CD0 {flight.cd0}, e {flight.oswald}, "
+          f"AR {flight.aspect_ratio:.2f}, eta_p {flight.propeller_efficiency})")
+    fmu = EnergyFmu(pathlib.Path(args.fmu_dir) / "ElhaspaEnergy.fmu")
+    results = []
+    try:
+        for d in args.dates.split(","):
+            date = tuple(int(x) for x in d.split("-"))
+            figures, unlimited, assumed = analyse(fmu, date, flight, args.step)
+            results.append((figures, unlimited, assumed))
+            write_csv(assumed, out / f"elhaspa_energy_{figures['date']}.csv")
+            print(f"\n{figures['date']}:")
+            for k, v in figures.items():
+                if k != "date":
+                    print(f"  {k}: {v}")
+    finally:
+        fmu.close()
+    (out / "elhaspa_energy.json").write_text(json.dumps([r[0] for r in results], indent=2))
+    plot(results, out / "elhaspa_energy.png", 2 * math.pi / trim.turn_rate / args.step)
+    print(f"\nwrote {out / 'elhaspa_energy.png'}, {out / 'elhaspa_energy.json'} and the CSVs")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
