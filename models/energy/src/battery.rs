@@ -82,7 +82,11 @@ impl Battery {
                 self.harness_resistance
             ));
         }
-        if let Some(w) = self.cell_ocv.windows(2).find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
+        if let Some(w) = self
+            .cell_ocv
+            .windows(2)
+            .find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
             return Err(format!(
                 "parameters batteryCellVoltage[..] must increase strictly with state of charge, but {} V is followed by {} V",
                 w[0], w[1]
