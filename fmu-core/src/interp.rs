@@ -13,7 +13,12 @@
 //!   Because every derivative is a fixed property of its node, the surface is
 //!   C¹ across cell boundaries whatever the data.
 //!
-//! Outside the grid both continue linearly with the boundary slope (C¹ at the
+//! - [`Tricubic`]: the same in three dimensions, node derivatives `f_x`,
+//!   `f_y`, `f_z`, `f_xy`, `f_xz`, `f_yz`, `f_xyz` by successive
+//!   Fritsch–Carlson passes; on the heap (large tables: share it with an
+//!   `Arc`).
+//!
+//! Outside the grid they continue linearly with the boundary slope (C¹ at the
 //! boundary, never the runaway of a cubic extrapolation).
 //!
 //! The tables are fixed-size arrays (`Copy`): a model that holds one is
@@ -279,6 +284,140 @@ impl<const NX: usize, const NY: usize> Bicubic<NX, NY> {
     }
 }
 
+/// A tricubic Hermite interpolant on an `nx × ny × nz` grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tricubic {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    z: Vec<f64>,
+    /// Per node `[f, f_x, f_y, f_xy, f_z, f_xz, f_yz, f_xyz]` (bit 0: x,
+    /// bit 1: y, bit 2: z), node `(i, j, k)` at `(i·ny + j)·nz + k`.
+    data: Vec<[f64; 8]>,
+}
+
+impl Tricubic {
+    /// The interpolant of `f(i, j, k)` on the grid `x × y × z` (each strictly
+    /// increasing with at least 2 nodes; every value finite).
+    pub fn new(
+        x: Vec<f64>,
+        y: Vec<f64>,
+        z: Vec<f64>,
+        f: impl Fn(usize, usize, usize) -> f64,
+    ) -> Result<Self, String> {
+        check_grid("table grid x", &x)?;
+        check_grid("table grid y", &y)?;
+        check_grid("table grid z", &z)?;
+        let (nx, ny, nz) = (x.len(), y.len(), z.len());
+        let idx = |i: usize, j: usize, k: usize| (i * ny + j) * nz + k;
+        let mut data = vec![[0.0; 8]; nx * ny * nz];
+        for i in 0..nx {
+            for j in 0..ny {
+                for k in 0..nz {
+                    let v = f(i, j, k);
+                    if !v.is_finite() {
+                        return Err(format!(
+                            "table value {v} at ({}, {}, {}) is not finite",
+                            x[i], y[j], z[k]
+                        ));
+                    }
+                    data[idx(i, j, k)][0] = v;
+                }
+            }
+        }
+        // Derivative along one axis of the component `from`, into `to`.
+        let mut pass = |axis: usize, from: usize, to: usize| {
+            let (grid, n) = match axis {
+                0 => (&x, nx),
+                1 => (&y, ny),
+                _ => (&z, nz),
+            };
+            let (mut line, mut d) = (vec![0.0; n], vec![0.0; n]);
+            let (na, nb) = match axis {
+                0 => (ny, nz),
+                1 => (nx, nz),
+                _ => (nx, ny),
+            };
+            for a in 0..na {
+                for b in 0..nb {
+                    let node = |t: usize| match axis {
+                        0 => idx(t, a, b),
+                        1 => idx(a, t, b),
+                        _ => idx(a, b, t),
+                    };
+                    for t in 0..n {
+                        line[t] = data[node(t)][from];
+                    }
+                    monotone_slopes(grid, &line, &mut d);
+                    for t in 0..n {
+                        data[node(t)][to] = d[t];
+                    }
+                }
+            }
+        };
+        pass(0, 0, 1); // f_x
+        pass(1, 0, 2); // f_y
+        pass(1, 1, 3); // f_xy
+        pass(2, 0, 4); // f_z
+        pass(2, 1, 5); // f_xz
+        pass(2, 2, 6); // f_yz
+        pass(2, 3, 7); // f_xyz
+        Ok(Tricubic { x, y, z, data })
+    }
+
+    /// The grids.
+    pub fn grids(&self) -> (&[f64], &[f64], &[f64]) {
+        (&self.x, &self.y, &self.z)
+    }
+
+    /// Value at `(qx, qy, qz)`; outside the grid, the multilinear
+    /// continuation with the boundary derivatives (C¹ across the boundary).
+    pub fn eval(&self, qx: f64, qy: f64, qz: f64) -> f64 {
+        let l = [
+            locate(&self.x, qx),
+            locate(&self.y, qy),
+            locate(&self.z, qz),
+        ];
+        let (ny, nz) = (self.y.len(), self.z.len());
+        let mut value = 0.0;
+        // Subsets `s` of the axes beyond the grid: ∂_s f at the clamped point
+        // times the distances beyond (s = 0: the value itself).
+        for s in 0..8usize {
+            let mut weight = 1.0;
+            for (a, la) in l.iter().enumerate() {
+                if s & (1 << a) != 0 {
+                    weight *= la.beyond;
+                }
+            }
+            if weight == 0.0 && s != 0 {
+                continue;
+            }
+            let mut acc = 0.0;
+            for corner in 0..8usize {
+                let (ci, cj, ck) = (corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+                let node = &self.data[((l[0].i + ci) * ny + l[1].i + cj) * nz + l[2].i + ck];
+                // Basis index per axis: 2·c for the value, 2·c + 1 for the slope.
+                for (comp, &c0) in node.iter().enumerate() {
+                    let mut w = c0;
+                    if w == 0.0 {
+                        continue;
+                    }
+                    for (a, c) in [ci, cj, ck].iter().enumerate() {
+                        let b = 2 * c + ((comp >> a) & 1);
+                        w *= if s & (1 << a) != 0 {
+                            l[a].dv[b]
+                        } else {
+                            l[a].v[b]
+                        };
+                    }
+                    acc += w;
+                }
+            }
+            value += weight * acc;
+        }
+        value
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -439,5 +578,58 @@ mod tests {
                 assert!((b.eval(x[i], y[j]) - z[i][j]).abs() < 1e-14);
             }
         }
+    }
+
+    #[test]
+    fn tricubic_reproduces_trilinear_functions_and_is_c1() {
+        let f = |x: f64, y: f64, z: f64| 1.0 + x - 2.0 * y + 0.5 * z + 0.3 * x * y * z - y * z;
+        let (x, y, z) = (
+            vec![0.0, 1.0, 2.5],
+            vec![-1.0, 0.0, 0.5, 2.0],
+            vec![0.0, 3.0],
+        );
+        let t = Tricubic::new(x.clone(), y.clone(), z.clone(), |i, j, k| {
+            f(x[i], y[j], z[k])
+        })
+        .unwrap();
+        for &(a, b, c) in &[
+            (0.3, 0.2, 1.0),
+            (2.0, -0.7, 2.9),
+            (-1.0, 0.1, 1.5),
+            (3.0, 2.5, -1.0),
+            (1.0, 0.5, 3.0),
+        ] {
+            assert!(
+                (t.eval(a, b, c) - f(a, b, c)).abs() < 1e-12,
+                "{a} {b} {c}: {}",
+                t.eval(a, b, c)
+            );
+        }
+        // Curved data: continuous value and slope across an interior node.
+        let g = |x: f64, y: f64, z: f64| (x * 1.3).sin() * (1.0 + y * y) * (0.5 * z).exp();
+        let gx: Vec<f64> = (0..6).map(|i| i as f64 * 0.4).collect();
+        let gz = vec![0.0, 0.7, 1.5, 3.0];
+        let t = Tricubic::new(gx.clone(), y.clone(), gz.clone(), |i, j, k| {
+            g(gx[i], y[j], gz[k])
+        })
+        .unwrap();
+        let e = 1e-7;
+        for &q in &[0.4, 0.8, 1.2, 2.0] {
+            let (l0, l1) = (t.eval(q - 2.0 * e, 0.3, 1.1), t.eval(q - e, 0.3, 1.1));
+            let (r0, r1) = (t.eval(q + e, 0.3, 1.1), t.eval(q + 2.0 * e, 0.3, 1.1));
+            assert!(
+                ((l1 - l0) / e - (r1 - r0) / e).abs() < 1e-4,
+                "slope jumps at x = {q}"
+            );
+        }
+        // Nodes exactly, and close to the function between them.
+        assert!((t.eval(0.4, 0.0, 0.7) - g(0.4, 0.0, 0.7)).abs() < 1e-15);
+        let (v, w) = (t.eval(1.0, 0.3, 1.1), g(1.0, 0.3, 1.1));
+        assert!((v - w).abs() < 0.02 * w, "{v} vs {w}");
+        let err = Tricubic::new(vec![0.0, 1.0], vec![0.0, 1.0], vec![0.0, 1.0], |_, _, _| {
+            f64::NAN
+        })
+        .unwrap_err();
+        assert!(err.contains("not finite"), "{err}");
     }
 }
