@@ -24,6 +24,38 @@ pub use model::{Declarer, InstanceContext, Model, ModelInfo, StateVisitor, StepE
 pub use model_description;
 pub use model_description::{Causality, DefaultExperiment, Initial, Variability};
 
+/// Declares one variable per index of a fixed-size array:
+/// `declare_each!(d.real, "thrust[{}]", [0, 1, 2], |m| m.thrust[K], |b, n| b.output())`
+/// declares `thrust[1]`, `thrust[2]`, `thrust[3]`. `$fmt` gets the 1-based
+/// index `$n`; the accessor uses the 0-based constant `K` (a constant, so the
+/// accessor stays a plain `fn`); `$chain` continues the builder `$b`.
+#[macro_export]
+macro_rules! declare_each {
+    ($d:ident . $kind:ident, $fmt:literal, [$($k:literal),+], |$m:ident| $place:expr, |$b:ident, $n:ident| $chain:expr) => {
+        $({
+            const K: usize = $k;
+            let $n = K + 1;
+            let $b = $d.$kind(&format!($fmt, $n), |$m| &mut $place);
+            $chain;
+        })+
+    };
+}
+
+/// Like [`declare_each!`] over index pairs `(I, J)` (0-based constants;
+/// `$fmt` gets the 1-based `$n1`, `$n2`).
+#[macro_export]
+macro_rules! declare_each2 {
+    ($d:ident . $kind:ident, $fmt:literal, [$(($i:literal, $j:literal)),+], |$m:ident| $place:expr, |$b:ident, $n1:ident, $n2:ident| $chain:expr) => {
+        $({
+            const I: usize = $i;
+            const J: usize = $j;
+            let ($n1, $n2) = (I + 1, J + 1);
+            let $b = $d.$kind(&format!($fmt, $n1, $n2), |$m| &mut $place);
+            $chain;
+        })+
+    };
+}
+
 /// Emits the FMI 2.0 C API for model type `$M` (call once per cdylib).
 #[macro_export]
 macro_rules! export_fmu {

@@ -19,6 +19,7 @@
 #![deny(unsafe_code)]
 
 use energy::battery::BatteryTables;
+use energy::declare::{panel_name, HasEnergySystem};
 use energy::{PowerFlows, Side, PANELS};
 use environment::solar::{ned_to_body, panel_irradiance, solar_state, AirmassModel, SolarState};
 use environment::sun::Epoch;
@@ -305,34 +306,13 @@ impl ElhaspaEnergy {
     }
 }
 
-/// Declares one variable per index: `$fmt` with `{}` the 1-based index, the
-/// accessor `$place` using the 0-based `K` (a constant, so the accessor stays
-/// a plain `fn`), and `$chain` the builder calls with `$n` the 1-based index.
-macro_rules! each {
-    ($d:ident . $kind:ident, $fmt:literal, [$($k:literal),+], |$m:ident| $place:expr, |$b:ident, $n:ident| $chain:expr) => {
-        $({
-            const K: usize = $k;
-            let $n = K + 1;
-            let $b = $d.$kind(&format!($fmt, $n), |$m| &mut $place);
-            $chain;
-        })+
-    };
-}
+use fmu_core::{declare_each as each, declare_each2 as each2};
 
-/// Like [`each!`] over index pairs `(I, J)` (0-based constants).
-macro_rules! each2 {
-    ($d:ident . $kind:ident, $fmt:literal, [$(($i:literal, $j:literal)),+], |$m:ident| $place:expr, |$b:ident, $n1:ident, $n2:ident| $chain:expr) => {
-        $({
-            const I: usize = $i;
-            const J: usize = $j;
-            let ($n1, $n2) = (I + 1, J + 1);
-            let $b = $d.$kind(&format!($fmt, $n1, $n2), |$m| &mut $place);
-            $chain;
-        })+
-    };
+impl HasEnergySystem for ElhaspaEnergy {
+    fn energy_side(&mut self) -> &mut Side {
+        &mut self.side
+    }
 }
-
-const ASSUMED: &str = "assumption: ELHASPA's energy-system data are not public";
 
 impl Model for ElhaspaEnergy {
     fn info() -> ModelInfo {
@@ -556,180 +536,8 @@ impl Model for ElhaspaEnergy {
             .parameter()
             .describe("Relative airmass formula for the atmospheric extinction");
 
-        // Parameters: solar generator
-        d.real("cellShortCircuitCurrent", |m| {
-            &mut m.side.cell.short_circuit_current
-        })
-        .parameter()
-        .unit("A")
-        .min(0.0)
-        .describe(&format!(
-            "Short-circuit current of one cell at 1000 W/m2 (156 mm mono-Si); {ASSUMED}"
-        ));
-        d.real("cellOpenCircuitVoltage", |m| {
-            &mut m.side.cell.open_circuit_voltage
-        })
-        .parameter()
-        .unit("V")
-        .min(0.0)
-        .describe(&format!(
-            "Open-circuit voltage of one cell at 1000 W/m2; {ASSUMED}"
-        ));
-        d.real("cellIdealityFactor", |m| &mut m.side.cell.ideality)
-            .parameter()
-            .min(0.0)
-            .describe(&format!("Diode ideality factor n of the cells; {ASSUMED}"));
-        d.real("cellTemperature", |m| &mut m.side.cell.temperature)
-            .parameter()
-            .unit("K")
-            .display_unit("degC")
-            .min(0.0)
-            .describe(&format!(
-                "Cell temperature (thermal voltage n k T / q); {ASSUMED}"
-            ));
-        d.real("cellArea", |m| &mut m.side.cell.area)
-            .parameter()
-            .unit("m2")
-            .min(0.0)
-            .describe(&format!(
-                "Area of one cell (for the solar area figure); {ASSUMED}"
-            ));
-        d.real("mpptEfficiency", |m| &mut m.side.mppt_efficiency)
-            .parameter()
-            .min(0.0)
-            .max(1.0)
-            .describe(&format!("Efficiency of the maximum power point trackers (bus power / panel power); {ASSUMED}"));
-        each!(
-            d.integer,
-            "panel[{}].cellsInSeries",
-            [0, 1, 2],
-            |m| m.side.panels[K].series,
-            |b, n| b.parameter().min(1.0).describe(&format!(
-                "Cells in series per string of panel {n} ({}); {ASSUMED}",
-                panel_name(n)
-            ))
-        );
-        each!(
-            d.integer,
-            "panel[{}].parallelStrings",
-            [0, 1, 2],
-            |m| m.side.panels[K].strings,
-            |b, n| b.parameter().min(1.0).describe(&format!(
-                "Parallel strings of panel {n} ({}); {ASSUMED}",
-                panel_name(n)
-            ))
-        );
-        each2!(
-            d.real,
-            "panel[{}].normal[{}]",
-            [
-                (0, 0),
-                (0, 1),
-                (0, 2),
-                (1, 0),
-                (1, 1),
-                (1, 2),
-                (2, 0),
-                (2, 1),
-                (2, 2)
-            ],
-            |m| m.side.panels[I].normal[J],
-            |b, p, c| {
-                b
-            .parameter()
-            .describe(&format!("Outward normal of panel {p} ({}) on the right-hand side, body {} component (normalised by the model; the left panel is mirrored, y -> -y); {ASSUMED}", panel_name(p), axis(c)))
-            }
-        );
-        each2!(
-            d.real,
-            "panel[{}].position[{}]",
-            [
-                (0, 0),
-                (0, 1),
-                (0, 2),
-                (1, 0),
-                (1, 1),
-                (1, 2),
-                (2, 0),
-                (2, 1),
-                (2, 2)
-            ],
-            |m| m.side.panels[I].position[J],
-            |b, p, c| {
-                b
-            .parameter()
-            .unit("m")
-            .describe(&format!("Centre of panel {p} ({}) on the right-hand side, body {} coordinate: the structural point it is fixed to (no shading in the direct-irradiance model); {ASSUMED}", panel_name(p), axis(c)))
-            }
-        );
-
-        // Parameters: battery and manager
-        d.integer("batterySeriesCells", |m| &mut m.side.battery.series)
-            .parameter()
-            .min(1.0)
-            .describe(&format!(
-                "Li-ion cells in series per pack (12: 44.4 V nominal); {ASSUMED}"
-            ));
-        d.real("batteryCapacity", |m| &mut m.side.battery.capacity)
-            .parameter()
-            .unit("C")
-            .display_unit("A.h")
-            .min(0.0)
-            .describe(&format!(
-                "Capacity of each pack, 60 A h (2.66 kWh, about 15 kg at 180 Wh/kg); {ASSUMED}"
-            ));
-        each!(
-            d.real,
-            "batteryCellVoltage[{}]",
-            [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10],
-            |m| m.side.battery.cell_ocv[K],
-            |b, n| {
-                b
-            .parameter()
-            .unit("V")
-            .min(0.0)
-            .describe(&format!("Open-circuit voltage of one cell at state of charge {:.1} (Li-ion NMC curve, C1 monotone interpolation); {ASSUMED}", energy::battery::OCV_SOC[n - 1]))
-            }
-        );
-        each2!(
-            d.real,
-            "batteryResistance[{},{}]",
-            [
-                (0, 0),
-                (0, 1),
-                (0, 2),
-                (1, 0),
-                (1, 1),
-                (1, 2),
-                (2, 0),
-                (2, 1),
-                (2, 2),
-                (3, 0),
-                (3, 1),
-                (3, 2),
-                (4, 0),
-                (4, 1),
-                (4, 2)
-            ],
-            |m| m.side.battery.resistance[I][J],
-            |b, i, j| {
-                b
-            .parameter()
-            .unit("Ohm")
-            .min(0.0)
-            .describe(&format!("Inner resistance of each pack at state of charge {} and current {} C (positive discharging; C1 bicubic interpolation); {ASSUMED}",
-                energy::battery::RESISTANCE_SOC[i - 1], energy::battery::RESISTANCE_C_RATE[j - 1]))
-            }
-        );
-        d.real("harnessResistance", |m| {
-            &mut m.side.battery.harness_resistance
-        })
-        .parameter()
-        .unit("Ohm")
-        .min(0.0)
-        .describe(&format!(
-            "Resistance of the harness from battery to bus; {ASSUMED}"
-        ));
+        // Parameters: both sides' energy systems (shared with ElhaspaFlight)
+        energy::declare::declare_parameters(d);
         each!(
             d.real,
             "stateOfCharge0[{}]",
@@ -741,99 +549,6 @@ impl Model for ElhaspaEnergy {
                 .max(1.0)
                 .describe(&format!("Initial state of charge of battery {n}"))
         );
-        d.real("maxChargePower", |m| &mut m.side.manager.max_charge_power)
-            .parameter()
-            .unit("W")
-            .min(0.0)
-            .describe(&format!("Battery manager: largest power each battery may take while charging (about 0.5 C); {ASSUMED}"));
-        d.real("chargeTaperStart", |m| &mut m.side.manager.taper_start)
-            .parameter()
-            .min(0.0)
-            .max(1.0)
-            .describe(&format!("Battery manager: state of charge from which the allowed charge power falls (C-infinity) to exactly 0 at full; {ASSUMED}"));
-        d.real("managerSharpness", |m| &mut m.side.manager.sharpness)
-            .parameter()
-            .min(2.0)
-            .max(200.0)
-            .describe("Battery manager: exponent k of the smooth minimum a b / (a^k + b^k)^(1/k) of available and admissible solar power (20: 3.4 % below the hard minimum at the knee)");
-
-        // Parameters: motor and loads
-        d.real("motorTorqueConstant", |m| &mut m.side.motor.torque_constant)
-            .parameter()
-            .unit("N.m/A")
-            .min(0.0)
-            .describe(&format!(
-                "Motor torque and EMF constant k (2 kW direct drive); {ASSUMED}"
-            ));
-        d.real("motorResistance", |m| &mut m.side.motor.resistance)
-            .parameter()
-            .unit("Ohm")
-            .min(0.0)
-            .describe(&format!("Motor winding (copper) resistance; {ASSUMED}"));
-        d.real("motorFrictionTorque", |m| &mut m.side.motor.friction_torque)
-            .parameter()
-            .unit("N.m")
-            .min(0.0)
-            .describe(&format!(
-                "Speed-independent friction torque (iron losses); {ASSUMED}"
-            ));
-        d.real("motorFrictionViscous", |m| {
-            &mut m.side.motor.friction_viscous
-        })
-        .parameter()
-        .unit("N.m.s/rad")
-        .min(0.0)
-        .describe(&format!(
-            "Friction torque per shaft speed (iron losses); {ASSUMED}"
-        ));
-        d.real("motorFrictionSpeedWidth", |m| {
-            &mut m.side.motor.friction_speed_width
-        })
-        .parameter()
-        .unit("rad/s")
-        .min(0.0)
-        .describe("Shaft speed over which the friction torque changes sign (smooth)");
-        d.real("motorMaxTorque", |m| &mut m.side.motor.max_torque)
-            .parameter()
-            .unit("N.m")
-            .min(0.0)
-            .describe(&format!(
-                "Largest electromagnetic torque (2.5 kW at 100 rad/s); {ASSUMED}"
-            ));
-        d.real("motorTorqueLimitWidth", |m| {
-            &mut m.side.motor.torque_limit_width
-        })
-        .parameter()
-        .unit("N.m")
-        .min(0.0)
-        .describe("Width of the smooth torque limit");
-        d.real("loadVoltage", |m| &mut m.side.loads.voltage)
-            .parameter()
-            .unit("V")
-            .min(0.0)
-            .describe(&format!(
-                "Low-voltage supply of the technical loads; {ASSUMED}"
-            ));
-        d.real("loadResistance", |m| &mut m.side.loads.resistance)
-            .parameter()
-            .unit("Ohm")
-            .min(0.0)
-            .describe(&format!("Resistance of each side's technical loads (avionics, servos, datalink; 30 W at 12 V); {ASSUMED}"));
-        d.real("converterEfficiency", |m| &mut m.side.loads.efficiency)
-            .parameter()
-            .min(0.0)
-            .max(1.0)
-            .describe(&format!(
-                "Efficiency of the technical loads' voltage converter; {ASSUMED}"
-            ));
-        d.real("converterFixedLoss", |m| &mut m.side.loads.fixed_loss)
-            .parameter()
-            .unit("W")
-            .min(0.0)
-            .describe(&format!(
-                "Fixed losses of the technical loads' voltage converter; {ASSUMED}"
-            ));
-
         // Solver
         d.real("solverStep", |m| &mut m.solver_step)
             .parameter()
@@ -1026,14 +741,6 @@ fn side_name(n: usize) -> &'static str {
     } else {
         "right fuselage"
     }
-}
-
-fn panel_name(n: usize) -> &'static str {
-    ["centre wing", "outer wing", "wing tip"][n - 1]
-}
-
-fn axis(n: usize) -> &'static str {
-    ["x (forward)", "y (right)", "z (down)"][n - 1]
 }
 
 fmu_core::export_fmu!(ElhaspaEnergy);

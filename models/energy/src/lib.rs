@@ -25,10 +25,11 @@
 #![warn(missing_docs)]
 
 pub mod battery;
+pub mod declare;
 pub mod loads;
 pub mod manager;
 pub mod motor;
 pub mod solar;
 pub mod system;
 
-pub use system::{PowerFlows, Side, PANELS};
+pub use system::{Harvest, PowerFlows, Side, PANELS};

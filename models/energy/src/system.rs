@@ -81,6 +81,17 @@ impl Default for Side {
     }
 }
 
+/// What a side's panels could deliver at the maximum power points.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Harvest {
+    /// Irradiance on each panel [W/m²].
+    pub irradiance: [f64; PANELS],
+    /// Maximum power of each panel [W].
+    pub panel_mpp_power: [f64; PANELS],
+    /// η·ΣP_mp [W].
+    pub available_power: f64,
+}
+
 /// Every power flow of one side at one instant. Sources: the panels and the
 /// battery's chemical power; sinks: the shaft, the useful load power and the
 /// losses.
@@ -173,6 +184,22 @@ impl Side {
         s
     }
 
+    /// What the panels could deliver at irradiance `irradiance` (the costly
+    /// part: one maximum power point per panel). A model whose sun and
+    /// attitude change slowly may compute it once per communication step
+    /// and pass it to [`Side::flows_with`].
+    pub fn harvest(&self, irradiance: [f64; PANELS]) -> Harvest {
+        let mut panel_mpp_power = [0.0; PANELS];
+        for (k, p) in self.panels.iter().enumerate() {
+            panel_mpp_power[k] = p.mpp(&self.cell, irradiance[k]).power;
+        }
+        Harvest {
+            irradiance,
+            panel_mpp_power,
+            available_power: self.mppt_efficiency * panel_mpp_power.iter().sum::<f64>(),
+        }
+    }
+
     /// Solves the bus at state of charge `soc` with irradiance `irradiance`
     /// on the panels, motor torque command `torque_command` [N·m] and shaft
     /// speed `omega` [rad/s].
@@ -184,12 +211,26 @@ impl Side {
         torque_command: f64,
         omega: f64,
     ) -> Result<PowerFlows, String> {
-        let mut panel_mpp_power = [0.0; PANELS];
-        for (k, p) in self.panels.iter().enumerate() {
-            panel_mpp_power[k] = p.mpp(&self.cell, irradiance[k]).power;
-        }
+        self.flows_with(
+            tables,
+            soc,
+            &self.harvest(irradiance),
+            torque_command,
+            omega,
+        )
+    }
+
+    /// [`Side::flows`] with the panels' harvest already computed.
+    pub fn flows_with(
+        &self,
+        tables: &BatteryTables,
+        soc: f64,
+        harvest: &Harvest,
+        torque_command: f64,
+        omega: f64,
+    ) -> Result<PowerFlows, String> {
         let eta = self.mppt_efficiency;
-        let available = eta * panel_mpp_power.iter().sum::<f64>();
+        let available = harvest.available_power;
         let motor = self.motor.operate(torque_command, omega);
         let loads = self.loads.operate();
         let demand = motor.electrical_power + loads.bus_power;
@@ -199,8 +240,8 @@ impl Side {
         let i = battery.current;
         let panel_power = c.used / eta;
         Ok(PowerFlows {
-            irradiance,
-            panel_mpp_power,
+            irradiance: harvest.irradiance,
+            panel_mpp_power: harvest.panel_mpp_power,
             available_power: available,
             solar_power: c.used,
             panel_power,
