@@ -369,14 +369,30 @@ impl Tricubic {
         (&self.x, &self.y, &self.z)
     }
 
-    /// Value at `(qx, qy, qz)`; outside the grid, the multilinear
-    /// continuation with the boundary derivatives (C¹ across the boundary).
-    pub fn eval(&self, qx: f64, qy: f64, qz: f64) -> f64 {
-        let l = [
+    /// Where `(qx, qy, qz)` falls on this table's grid; reusable for every
+    /// table on the same grid ([`Tricubic::eval_at`]).
+    pub fn locate(&self, qx: f64, qy: f64, qz: f64) -> Located {
+        Located([
             locate(&self.x, qx),
             locate(&self.y, qy),
             locate(&self.z, qz),
-        ];
+        ])
+    }
+
+    /// Whether `other` is on the same grid (so a [`Located`] serves both).
+    pub fn same_grid(&self, other: &Tricubic) -> bool {
+        self.x == other.x && self.y == other.y && self.z == other.z
+    }
+
+    /// Value at `(qx, qy, qz)`; outside the grid, the multilinear
+    /// continuation with the boundary derivatives (C¹ across the boundary).
+    pub fn eval(&self, qx: f64, qy: f64, qz: f64) -> f64 {
+        self.eval_at(&self.locate(qx, qy, qz))
+    }
+
+    /// Value at a point located on this grid (or an identical one).
+    pub fn eval_at(&self, at: &Located) -> f64 {
+        let l = &at.0;
         let (ny, nz) = (self.y.len(), self.z.len());
         let mut value = 0.0;
         // Subsets `s` of the axes beyond the grid: ∂_s f at the clamped point
@@ -391,25 +407,27 @@ impl Tricubic {
             if weight == 0.0 && s != 0 {
                 continue;
             }
+            // Per-axis basis rows: the value basis, or its derivative for the
+            // axes in s.
+            let bx = if s & 1 != 0 { &l[0].dv } else { &l[0].v };
+            let by = if s & 2 != 0 { &l[1].dv } else { &l[1].v };
+            let bz = if s & 4 != 0 { &l[2].dv } else { &l[2].v };
             let mut acc = 0.0;
-            for corner in 0..8usize {
-                let (ci, cj, ck) = (corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-                let node = &self.data[((l[0].i + ci) * ny + l[1].i + cj) * nz + l[2].i + ck];
-                // Basis index per axis: 2·c for the value, 2·c + 1 for the slope.
-                for (comp, &c0) in node.iter().enumerate() {
-                    let mut w = c0;
-                    if w == 0.0 {
-                        continue;
+            for ck in 0..2 {
+                for cj in 0..2 {
+                    for ci in 0..2 {
+                        let node =
+                            &self.data[((l[0].i + ci) * ny + l[1].i + cj) * nz + l[2].i + ck];
+                        let (x0, x1) = (bx[2 * ci], bx[2 * ci + 1]);
+                        let (y0, y1) = (by[2 * cj], by[2 * cj + 1]);
+                        let (z0, z1) = (bz[2 * ck], bz[2 * ck + 1]);
+                        // Components: bit 0 x-derivative, bit 1 y, bit 2 z.
+                        let xy0 = node[0] * x0 + node[1] * x1;
+                        let xy1 = node[2] * x0 + node[3] * x1;
+                        let xy2 = node[4] * x0 + node[5] * x1;
+                        let xy3 = node[6] * x0 + node[7] * x1;
+                        acc += (xy0 * y0 + xy1 * y1) * z0 + (xy2 * y0 + xy3 * y1) * z1;
                     }
-                    for (a, c) in [ci, cj, ck].iter().enumerate() {
-                        let b = 2 * c + ((comp >> a) & 1);
-                        w *= if s & (1 << a) != 0 {
-                            l[a].dv[b]
-                        } else {
-                            l[a].v[b]
-                        };
-                    }
-                    acc += w;
                 }
             }
             value += weight * acc;
@@ -417,6 +435,10 @@ impl Tricubic {
         value
     }
 }
+
+/// A point located on a [`Tricubic`] grid.
+#[derive(Clone, Copy)]
+pub struct Located([Locate; 3]);
 
 #[cfg(test)]
 mod tests {
