@@ -228,6 +228,23 @@ impl ElhaspaEnergy {
         self.side.check()
     }
 
+    /// Rebuilds what is derived from the energy parameters when they differ
+    /// from what it was built from (a deserialized FMU state brings its own
+    /// parameters).
+    ///
+    /// Parameters that fail the checks (possible only in the error state
+    /// after a failed initialization) leave the caches as they are, so that
+    /// every variable can still be read there.
+    fn sync_derived(&mut self) -> Result<(), String> {
+        if self.sides[1] != self.side {
+            if let Ok(tables) = self.side.check() {
+                self.tables = tables;
+                self.sides = [self.side.mirrored(), self.side];
+            }
+        }
+        Ok(())
+    }
+
     /// The sun and both sides' power flows at simulation time `t` for the
     /// states of charge `soc` and the current inputs.
     fn evaluate(&self, t: f64, soc: [f64; 2]) -> Result<(SolarState, [PowerFlows; 2]), String> {
@@ -685,11 +702,13 @@ impl Model for ElhaspaEnergy {
     }
 
     fn update(&mut self, time: f64) -> Result<(), String> {
+        self.sync_derived()?;
         self.y = self.outputs(time)?;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
+        self.sync_derived().map_err(StepError::Error)?;
         let mut failure: Option<String> = None;
         let mut f = |t: f64, soc: &[f64; 2], dsoc: &mut [f64; 2]| match self.evaluate(t, *soc) {
             Ok((_, flows)) => {

@@ -17,7 +17,7 @@ pub trait HasEnergySystem {
 
 /// The name of panel `n` (1-based) of the default layout.
 pub fn panel_name(n: usize) -> &'static str {
-    ["centre wing", "outer wing", "wing tip"][n - 1]
+    ["centre wing", "inner wing", "outer wing"][n - 1]
 }
 
 fn axis(n: usize) -> &'static str {

@@ -41,34 +41,37 @@ pub fn wing_normal(incidence: f64, dihedral: f64) -> [f64; 3] {
 }
 
 impl Default for Side {
-    /// ELHASPA's right-hand side (assumed layout; only span 23 m, area
-    /// 25 m², 100 kg and 2 × 2 kW are public): cells on the wing's upper
-    /// surface, wing at 10° incidence, chord ≈ 1.09 m, fuselage at y = 3 m.
-    /// Panel 1: the centre wing half (y 0–3 m, no dihedral), 2 × 48 cells;
-    /// panel 2: the outer wing (y 3–8.5 m, 3° dihedral), 3 × 58 cells;
-    /// panel 3: the tip (y 8.5–11.5 m, 10° dihedral), 2 × 48 cells;
+    /// ELHASPA's right-hand side (assumed layout, the geometry of
+    /// `scripts/aero/geometry.py`; only span 23 m, area 25 m², 100 kg and
+    /// 2 × 2 kW are public): cells on the wing's upper surface, wing at 10°
+    /// incidence, chord 1.087 m, fuselage at y = 3 m, flat to y = 6 m, 14°
+    /// dihedral outboard.
+    /// Panel 1: the centre wing half (y 0–3 m), 2 × 48 cells;
+    /// panel 2: the inner wing (y 3–6 m, flat), 2 × 48 cells;
+    /// panel 3: the outer wing (y 6–11.5 m, 14° dihedral), 3 × 58 cells;
     /// 366 cells, 8.9 m² per side (71 % of the wing). MPPT 97 %.
     fn default() -> Self {
         let i = 10f64.to_radians();
+        let dihedral = 14f64.to_radians();
         Side {
             panels: [
                 Panel {
                     series: 48,
                     strings: 2,
                     normal: wing_normal(i, 0.0),
-                    position: [0.25, 1.5, -0.3],
-                },
-                Panel {
-                    series: 58,
-                    strings: 3,
-                    normal: wing_normal(i, 3f64.to_radians()),
-                    position: [0.25, 5.75, -0.35],
+                    position: [0.25, 1.5, -0.1],
                 },
                 Panel {
                     series: 48,
                     strings: 2,
-                    normal: wing_normal(i, 10f64.to_radians()),
-                    position: [0.25, 10.0, -0.6],
+                    normal: wing_normal(i, 0.0),
+                    position: [0.25, 4.5, -0.1],
+                },
+                Panel {
+                    series: 58,
+                    strings: 3,
+                    normal: wing_normal(i, dihedral),
+                    position: [0.25, 8.75, -0.1 - 2.75 * dihedral.tan()],
                 },
             ],
             cell: Cell::default(),
@@ -330,6 +333,10 @@ mod tests {
             let n = p.normal;
             assert!(((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1.0).abs() < 1e-15);
             assert!(n[2] < -0.9 && n[0] < 0.0 && n[1] <= 0.0);
+            assert!(
+                n[2] < -0.95 || p.series == 58,
+                "only the outer wing has dihedral"
+            );
         }
         let left = s.mirrored();
         assert!(left.panels[2].normal[1] > 0.0 && left.panels[2].position[1] < 0.0);
