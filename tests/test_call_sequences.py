@@ -229,6 +229,9 @@ STEP_FAILED_RECIPES = {
     # 25 N·m on the left motor for a day, from 00:00 UTC: battery 1 runs
     # empty in the night, "battery 1 (left fuselage) would be empty", discarded
     "ElhaspaEnergy": dict(params={}, inputs={"motorTorqueCommand[1]": 25.0}, h=86400.0, n=1),
+    # a step of 2e5 s needs 2e7 RK4 substeps of solverStep = 0.01 s, more than
+    # the integrator's limit of 1e7: discarded before any substep
+    "ElhaspaFlight": dict(params={}, inputs={}, h=2e5, n=1),
 }
 # error: a model failure. "exit": fmi2ExitInitializationMode fails;
 # "step": a step fails with fmi2Error.
@@ -245,6 +248,8 @@ ERROR_RECIPES = {
     # chargeTaperStart = 1 leaves no room for the charge taper: the parameter
     # check in initialize() fails
     "ElhaspaEnergy": dict(params={"chargeTaperStart": 1.0}, at="exit"),
+    # no steady level flight at 1 m/s: the parameter check refuses it
+    "ElhaspaFlight": dict(params={"trueAirspeed0": 1.0}, at="exit"),
 }
 RECIPES = {"stepFailed": STEP_FAILED_RECIPES, "error": ERROR_RECIPES}
 
@@ -261,6 +266,7 @@ UNREACHABLE: dict[str, dict[str, str]] = {
     "Powertrain": {},  # every state has a recipe
     "Autopilot": {},  # every state has a recipe
     "ElhaspaEnergy": {},  # every state has a recipe
+    "ElhaspaFlight": {},  # every state has a recipe
     "Feedthrough": {"error": _NO_MODEL_FAILURE},
     "VanDerPol": {"error": _NO_MODEL_FAILURE},
     "Dahlquist": {"error": _NO_MODEL_FAILURE},
@@ -298,6 +304,9 @@ NON_FINITE_RECIPES = {
     # saturate, give thrust 0 or fail the parameter check.)
     "Powertrain": (1e300,),
     "Autopilot": (1e300, -1e300),    # |velocity| = inf: airspeedRate = a·v/|v| = NaN
+    # inertia 1e300 with products of inertia 1e300: the angular acceleration
+    # (M − ω × Iω)/det overflows in der(bodyRates[..])
+    "ElhaspaFlight": (1e300,),
 }
 # FMUs that can serialize their state but for which no non-finite value can
 # be provoked, with the reason; confirmed by
@@ -658,10 +667,20 @@ class Search:
                 f"{self.found if self.found is not None else 'none'}")
 
 
-def _search(hx: Harness, want, budget_s=10.0) -> Search:
+# Time budget of the generic search per FMU [s] (default 10 s), with the reason.
+SEARCH_BUDGET_S = {
+    # a 6DOF at 0.01 s solver steps: each 100 s candidate step is 10 000 RK4
+    # steps, and each instantiation reads 0.8 MB of aero and propeller data
+    "ElhaspaFlight": 120.0,
+}
+
+
+def _search(hx: Harness, want, budget_s=None) -> Search:
     """Bounded generic search for a stepFailed (``want="stepFailed"``) or error
     recipe; stops at the first found. ``want=None``: tries every candidate (to
     look for fmi2Fatal). Every fmi2Fatal seen is recorded in FATAL_SEEN."""
+    if budget_s is None:
+        budget_s = SEARCH_BUDGET_S.get(hx.id, 10.0)
     t_end = _time.monotonic() + budget_s
     # everything settable before initialization (footnote 1) but the inputs:
     # parameters and start values of states

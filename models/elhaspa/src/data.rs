@@ -1,0 +1,470 @@
+//! The aerodynamic and propeller data files the FMU ships in `resources/`,
+//! read at instantiation: `aero.json` (written by `scripts/aero/run.sh`:
+//! least-squares polynomials of the six coefficients) and `propeller.json`
+//! (written by `scripts/prop/run.sh`: blade-element thrust and torque over
+//! shaft speed × airspeed × altitude). Both are versioned; a file of another
+//! format or version, or with a malformed entry, is refused with the reason.
+
+use fmu_core::interp::Tricubic;
+use fmu_core::smooth::smooth_clamp;
+use serde_json::Value;
+
+/// File name of the aerodynamic data in `resources/`.
+pub const AERO_FILE: &str = "aero.json";
+/// File name of the propeller data in `resources/`.
+pub const PROPELLER_FILE: &str = "propeller.json";
+
+/// The aerodynamic variables, in the order of a monomial's exponents.
+pub const VARIABLES: [&str; 8] = [
+    "alpha", "beta", "p", "q", "r", "aileron", "elevator", "rudder",
+];
+/// The six coefficients, in the order of [`AeroSet::coefficients`].
+pub const COEFFICIENTS: [&str; 6] = ["CL", "CD", "Cm", "CY", "Cl", "Cn"];
+/// Highest exponent of one variable a data file may use.
+pub const MAX_EXPONENT: usize = 8;
+
+/// `Σ_k c_k Π_i x_i^{e_ik}`, as read from the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polynomial {
+    terms: Vec<([u8; 8], f64)>,
+}
+
+impl Polynomial {
+    /// Number of monomials.
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    /// Whether it has no monomial.
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+}
+
+/// One fitted model: CL, CD, Cm, CY, Cl, Cn, evaluated together: the
+/// distinct monomials of all six are computed once (the coefficients share
+/// most of them), then multiplied by a row of six coefficients each (zero
+/// where a coefficient does not use the monomial), six independent sums.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroSet {
+    /// In the order of [`COEFFICIENTS`].
+    pub coefficients: [Polynomial; 6],
+    /// The factors `(variable, exponent)` of all monomials, one after another.
+    factors: Vec<(u8, u8)>,
+    /// Where each monomial's factors end in `factors`.
+    ends: Vec<u32>,
+    /// The six coefficients of each monomial.
+    rows: Vec<[f64; 6]>,
+}
+
+impl AeroSet {
+    fn new(coefficients: [Polynomial; 6]) -> AeroSet {
+        let mut keys: Vec<[u8; 8]> = Vec::new();
+        let mut rows: Vec<[f64; 6]> = Vec::new();
+        for (c, p) in coefficients.iter().enumerate() {
+            for (e, v) in &p.terms {
+                let k = match keys.iter().position(|k| k == e) {
+                    Some(k) => k,
+                    None => {
+                        keys.push(*e);
+                        rows.push([0.0; 6]);
+                        keys.len() - 1
+                    }
+                };
+                rows[k][c] += *v;
+            }
+        }
+        let (mut factors, mut ends) = (Vec::new(), Vec::new());
+        for e in &keys {
+            for i in 0..8u8 {
+                if e[i as usize] != 0 {
+                    factors.push((i, e[i as usize]));
+                }
+            }
+            ends.push(factors.len() as u32);
+        }
+        AeroSet {
+            coefficients,
+            factors,
+            ends,
+            rows,
+        }
+    }
+
+    /// The six coefficients with the powers `pw[i][e] = x_i^e` precomputed.
+    #[inline]
+    fn eval(&self, pw: &[[f64; MAX_EXPONENT + 1]; 8]) -> [f64; 6] {
+        let mut out = [0.0; 6];
+        let mut start = 0usize;
+        for (row, &end) in self.rows.iter().zip(&self.ends) {
+            let mut t = 1.0;
+            for &(i, e) in &self.factors[start..end as usize] {
+                t *= pw[i as usize][e as usize];
+            }
+            start = end as usize;
+            for c in 0..6 {
+                out[c] += row[c] * t;
+            }
+        }
+        out
+    }
+}
+
+/// The aerodynamic data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroData {
+    /// Reference area S [m²].
+    pub area: f64,
+    /// Reference span b [m].
+    pub span: f64,
+    /// Reference chord c [m].
+    pub chord: f64,
+    /// Sampled range of each variable (the fits are valid inside).
+    pub envelope: [(f64, f64); 8],
+    /// The paper's polynomial forms.
+    pub paper: AeroSet,
+    /// The highest exponent either set uses.
+    pub max_exponent: usize,
+    /// All eight variables with couplings.
+    pub extended: AeroSet,
+}
+
+/// The six coefficients at one condition.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Coefficients {
+    /// Lift (stability axes).
+    pub cl: f64,
+    /// Drag (stability axes).
+    pub cd: f64,
+    /// Pitching moment (body axes, about the CG).
+    pub cm: f64,
+    /// Side force (body axes).
+    pub cy: f64,
+    /// Rolling moment (body axes, about the CG).
+    pub c_roll: f64,
+    /// Yawing moment (body axes, about the CG).
+    pub cn: f64,
+}
+
+/// Relative width of the smooth clamp of each variable to its envelope.
+pub const ENVELOPE_CLAMP_WIDTH: f64 = 0.02;
+
+impl AeroData {
+    /// The coefficients of `set` at `x` (the variables of [`VARIABLES`]),
+    /// each variable first smoothly clamped to the sampled envelope (width
+    /// 2 % of its range): a polynomial fit must not be evaluated far
+    /// outside the points it was fitted to.
+    pub fn coefficients(&self, set: &AeroSet, x: [f64; 8]) -> Coefficients {
+        let mut pw = [[1.0; MAX_EXPONENT + 1]; 8];
+        for i in 0..8 {
+            let (lo, hi) = self.envelope[i];
+            let w = ENVELOPE_CLAMP_WIDTH * (hi - lo);
+            // Well inside (40 widths from both ends) the clamp's corrections
+            // are below 4e-18·w: skip their exponentials.
+            let xi = if x[i] > lo + 40.0 * w && x[i] < hi - 40.0 * w {
+                x[i]
+            } else {
+                smooth_clamp(x[i], lo, hi, w)
+            };
+            for e in 1..=self.max_exponent {
+                pw[i][e] = pw[i][e - 1] * xi;
+            }
+        }
+        let c = set.eval(&pw);
+        Coefficients {
+            cl: c[0],
+            cd: c[1],
+            cm: c[2],
+            cy: c[3],
+            c_roll: c[4],
+            cn: c[5],
+        }
+    }
+
+    /// Parses `aero.json`.
+    pub fn parse(text: &str) -> Result<AeroData, String> {
+        let v: Value =
+            serde_json::from_str(text).map_err(|e| format!("{AERO_FILE}: not JSON: {e}"))?;
+        check_header(&v, AERO_FILE, "fmu-export/elhaspa-aero")?;
+        let vars = v["variables"]
+            .as_array()
+            .ok_or(format!("{AERO_FILE}: no \"variables\""))?;
+        let names: Vec<&str> = vars.iter().filter_map(|n| n.as_str()).collect();
+        if names != VARIABLES {
+            return Err(format!(
+                "{AERO_FILE}: variables {names:?}, expected {VARIABLES:?}"
+            ));
+        }
+        let reference = &v["reference"];
+        let area = positive(&reference["area"], "reference.area")?;
+        let span = positive(&reference["span"], "reference.span")?;
+        let chord = positive(&reference["chord"], "reference.chord")?;
+        let mut envelope = [(0.0, 0.0); 8];
+        for (i, name) in VARIABLES.iter().enumerate() {
+            let r = v["envelope"][name]
+                .as_array()
+                .filter(|a| a.len() == 2)
+                .ok_or(format!("{AERO_FILE}: envelope.{name} must be [low, high]"))?;
+            let (lo, hi) = (number(&r[0], name)?, number(&r[1], name)?);
+            if lo.is_nan() || hi.is_nan() || lo >= hi {
+                return Err(format!(
+                    "{AERO_FILE}: envelope.{name} = [{lo}, {hi}] is empty"
+                ));
+            }
+            envelope[i] = (lo, hi);
+        }
+        let set = |name: &str| -> Result<AeroSet, String> {
+            let s = &v["models"][name];
+            let mut out: Vec<Polynomial> = Vec::new();
+            for c in COEFFICIENTS {
+                out.push(polynomial(&s[c], &format!("models.{name}.{c}"))?);
+            }
+            Ok(AeroSet::new(out.try_into().expect("six coefficients")))
+        };
+        let (paper, extended) = (set("paper")?, set("extended")?);
+        let max_exponent = [&paper, &extended]
+            .iter()
+            .flat_map(|s| s.coefficients.iter())
+            .flat_map(|p| p.terms.iter())
+            .flat_map(|(e, _)| e.iter())
+            .map(|&e| e as usize)
+            .max()
+            .unwrap_or(0);
+        Ok(AeroData {
+            area,
+            span,
+            chord,
+            envelope,
+            paper,
+            extended,
+            max_exponent,
+        })
+    }
+}
+
+fn check_header(v: &Value, file: &str, format: &str) -> Result<(), String> {
+    if v["format"].as_str() != Some(format) {
+        return Err(format!(
+            "{file}: format {}, expected \"{format}\"",
+            v["format"]
+        ));
+    }
+    if v["version"].as_i64() != Some(1) {
+        return Err(format!(
+            "{file}: version {}, this FMU reads version 1",
+            v["version"]
+        ));
+    }
+    Ok(())
+}
+
+fn number(v: &Value, what: &str) -> Result<f64, String> {
+    v.as_f64()
+        .filter(|x| x.is_finite())
+        .ok_or(format!("{what}: {v} is not a finite number"))
+}
+
+fn positive(v: &Value, what: &str) -> Result<f64, String> {
+    let x = number(v, &format!("{AERO_FILE}: {what}"))?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("{AERO_FILE}: {what} = {x} must be > 0"))
+    }
+}
+
+fn polynomial(v: &Value, what: &str) -> Result<Polynomial, String> {
+    let mono = v["monomials"]
+        .as_array()
+        .ok_or(format!("{AERO_FILE}: {what}.monomials missing"))?;
+    let coef = v["coefficients"]
+        .as_array()
+        .ok_or(format!("{AERO_FILE}: {what}.coefficients missing"))?;
+    if mono.len() != coef.len() || mono.is_empty() {
+        return Err(format!(
+            "{AERO_FILE}: {what}: {} monomials but {} coefficients",
+            mono.len(),
+            coef.len()
+        ));
+    }
+    let mut terms = Vec::with_capacity(mono.len());
+    for (k, (m, c)) in mono.iter().zip(coef).enumerate() {
+        let e = m.as_array().filter(|a| a.len() == 8).ok_or(format!(
+            "{AERO_FILE}: {what}.monomials[{k}] must have 8 exponents"
+        ))?;
+        let mut ex = [0u8; 8];
+        for (i, ei) in e.iter().enumerate() {
+            ex[i] = ei
+                .as_u64()
+                .filter(|&x| x as usize <= MAX_EXPONENT)
+                .ok_or(format!(
+                    "{AERO_FILE}: {what}.monomials[{k}][{i}] = {ei} is not an exponent 0..={MAX_EXPONENT}"
+                ))? as u8;
+        }
+        terms.push((
+            ex,
+            number(c, &format!("{AERO_FILE}: {what}.coefficients[{k}]"))?,
+        ));
+    }
+    Ok(Polynomial { terms })
+}
+
+/// The propeller table: thrust and torque of one propeller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PropellerData {
+    /// Diameter [m].
+    pub diameter: f64,
+    thrust: Tricubic,
+    torque: Tricubic,
+}
+
+impl PropellerData {
+    /// Thrust [N] and shaft torque [N·m] at shaft speed `omega` [rad/s],
+    /// axial airspeed `v` [m/s] and geometric altitude `h` [m] (C¹ tricubic
+    /// interpolation; linear continuation outside the grid).
+    #[inline]
+    pub fn thrust_torque(&self, omega: f64, v: f64, h: f64) -> (f64, f64) {
+        let at = self.thrust.locate(omega, v, h);
+        (self.thrust.eval_at(&at), self.torque.eval_at(&at))
+    }
+
+    /// The grids (speed, airspeed, altitude).
+    pub fn grids(&self) -> (&[f64], &[f64], &[f64]) {
+        self.thrust.grids()
+    }
+
+    /// Parses `propeller.json`.
+    pub fn parse(text: &str) -> Result<PropellerData, String> {
+        let f = PROPELLER_FILE;
+        let v: Value = serde_json::from_str(text).map_err(|e| format!("{f}: not JSON: {e}"))?;
+        check_header(&v, f, "fmu-export/elhaspa-propeller")?;
+        let grid = |name: &str| -> Result<Vec<f64>, String> {
+            v["grid"][name]
+                .as_array()
+                .ok_or(format!("{f}: grid.{name} missing"))?
+                .iter()
+                .map(|x| number(x, &format!("{f}: grid.{name}")))
+                .collect()
+        };
+        let (s, a, h) = (grid("speed")?, grid("airspeed")?, grid("altitude")?);
+        let table = |name: &str| -> Result<Tricubic, String> {
+            let t = &v[name];
+            let get = |i: usize, j: usize, k: usize| t[i][j][k].as_f64().unwrap_or(f64::NAN);
+            // Shape check first, so that a short table names itself.
+            let rows = t.as_array().map(|r| r.len()).unwrap_or(0);
+            if rows != s.len()
+                || (0..s.len()).any(|i| t[i].as_array().map(|r| r.len()) != Some(a.len()))
+                || (0..s.len()).any(|i| {
+                    (0..a.len()).any(|j| t[i][j].as_array().map(|r| r.len()) != Some(h.len()))
+                })
+            {
+                return Err(format!(
+                    "{f}: {name} must be {} × {} × {} (speed × airspeed × altitude)",
+                    s.len(),
+                    a.len(),
+                    h.len()
+                ));
+            }
+            Tricubic::new(s.clone(), a.clone(), h.clone(), get)
+                .map_err(|e| format!("{f}: {name}: {e}"))
+        };
+        let diameter = v["geometry"]["diameter"]
+            .as_f64()
+            .filter(|d| *d > 0.0)
+            .ok_or(format!("{f}: geometry.diameter must be > 0"))?;
+        let (thrust, torque) = (table("thrust")?, table("torque")?);
+        debug_assert!(thrust.same_grid(&torque));
+        Ok(PropellerData {
+            diameter,
+            thrust,
+            torque,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn aero_json(cl: &str) -> String {
+        let poly =
+            r#"{"monomials": [[0,0,0,0,0,0,0,0],[1,0,0,0,0,0,0,0]], "coefficients": [0.5, 6.0]}"#;
+        let set = format!(
+            r#"{{"CL": {cl}, "CD": {poly}, "Cm": {poly}, "CY": {poly}, "Cl": {poly}, "Cn": {poly}}}"#
+        );
+        format!(
+            r#"{{"format": "fmu-export/elhaspa-aero", "version": 1,
+            "reference": {{"area": 25.0, "span": 23.0, "chord": 1.087}},
+            "variables": ["alpha","beta","p","q","r","aileron","elevator","rudder"],
+            "envelope": {{"alpha": [-0.2, 0.07], "beta": [-0.17, 0.17], "p": [-0.05, 0.05], "q": [-0.05, 0.05], "r": [-0.05, 0.05], "aileron": [-0.35, 0.35], "elevator": [-0.35, 0.35], "rudder": [-0.35, 0.35]}},
+            "models": {{"paper": {set}, "extended": {set}}}}}"#
+        )
+    }
+
+    #[test]
+    fn polynomials_evaluate_their_monomials() {
+        let cl = r#"{"monomials": [[0,0,0,0,0,0,0,0],[1,0,0,0,0,0,0,0],[2,0,0,1,0,0,0,0],[0,0,0,0,0,0,1,0]], "coefficients": [0.5, 6.0, -3.0, 0.4]}"#;
+        let a = AeroData::parse(&aero_json(cl)).unwrap();
+        // Well inside the envelope (≥ 15 clamp widths from its ends, so the
+        // clamp moves nothing by more than 1e-9).
+        let x = [-0.07, 0.0, 0.0, 0.01, 0.0, 0.0, -0.1, 0.0];
+        let c = a.coefficients(&a.paper, x);
+        let expect = 0.5 + 6.0 * -0.07 - 3.0 * 0.07 * 0.07 * 0.01 + 0.4 * -0.1;
+        assert!((c.cl - expect).abs() < 1e-8, "{} {expect}", c.cl);
+        // Far outside the envelope the variable is held at its edge.
+        let far = a
+            .coefficients(&a.paper, [5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+            .cl;
+        assert!((far - (0.5 + 6.0 * 0.07)).abs() < 1e-9, "{far}");
+    }
+
+    #[test]
+    fn malformed_files_are_refused_with_the_reason() {
+        let bad = aero_json(r#"{"monomials": [[0,0,0]], "coefficients": [1.0]}"#);
+        let e = AeroData::parse(&bad).unwrap_err();
+        assert!(
+            e.contains("models.paper.CL.monomials[0] must have 8 exponents"),
+            "{e}"
+        );
+        let e = AeroData::parse(&aero_json(
+            r#"{"monomials": [[0,0,0,0,0,0,0,0]], "coefficients": [1.0, 2.0]}"#,
+        ))
+        .unwrap_err();
+        assert!(e.contains("1 monomials but 2 coefficients"), "{e}");
+        let e = AeroData::parse(&aero_json("1").replace("\"version\": 1", "\"version\": 2"))
+            .unwrap_err();
+        assert!(e.contains("version 2"), "{e}");
+        assert!(AeroData::parse("{").unwrap_err().contains("not JSON"));
+        let e = PropellerData::parse(r#"{"format": "fmu-export/elhaspa-propeller", "version": 1,
+            "geometry": {"diameter": 1.8}, "grid": {"speed": [0, 1], "airspeed": [0, 1], "altitude": [0, 1]},
+            "thrust": [[[0, 0], [0, 0]]], "torque": []}"#).unwrap_err();
+        assert!(e.contains("thrust must be 2 × 2 × 2"), "{e}");
+    }
+
+    /// The tricubic interpolation against the blade-element model at the
+    /// off-grid check points the pipeline wrote (scripts/prop).
+    #[test]
+    fn propeller_table_matches_the_bem_off_grid() {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/resources/propeller.json"
+        ))
+        .unwrap();
+        let p = PropellerData::parse(&text).unwrap();
+        let v: Value = serde_json::from_str(&text).unwrap();
+        let check = v["check"].as_array().unwrap();
+        assert!(check.len() >= 20);
+        // Within 2 % + 0.2 N and 2 % + 0.05 N·m: the grid is 8 rad/s wide and
+        // thrust curves like ω² at low speed, where the absolute floor rules.
+        let mut worst: f64 = 0.0;
+        for c in check {
+            let g = |k: &str| c[k].as_f64().unwrap();
+            let (t, q) = p.thrust_torque(g("speed"), g("airspeed"), g("altitude"));
+            let et = (t - g("thrust")).abs() / (0.02 * g("thrust").abs() + 0.2);
+            let eq = (q - g("torque")).abs() / (0.02 * g("torque").abs() + 0.05);
+            worst = worst.max(et).max(eq);
+        }
+        eprintln!("worst error / tolerance: {worst}");
+        assert!(worst < 1.0, "{worst}");
+    }
+}

@@ -1,0 +1,402 @@
+"""ELHASPA's flight cases (issue 6) with fmpy as the master of ElhaspaFlight.fmu.
+
+    python -m scripts.elhaspa.flight --fmu-dir target/fmu --out out [--cases turn,gust,modes,trim,day]
+
+- ``trim``: the trimmed start at 15 km held for 600 s with the trim inputs;
+- ``turn``: the paper's 180° turn (Fig. 8): a master-side autopilot (track
+  hold through bank, altitude hold through the elevator, airspeed hold
+  through the motor torque, a yaw damper on the rudder) turns by 180°;
+  track and roll angle against time, and the sideslip;
+- ``gust``: the rigid aircraft's response to a vertical 1-cosine gust
+  (Fig. 10): aerodynamic and kinematic angle of attack against time;
+- ``modes``: the linearised modes at trim from fmi2GetDirectionalDerivative
+  (short period, phugoid, Dutch roll, roll, spiral);
+- ``day``: 24 h circling at 15 km over Oberpfaffenhofen on 2013-06-21 with
+  the autopilot holding the circle: state of charge, solar power and
+  saturation over the day.
+
+Writes ``elhaspa_<case>.png`` / ``.csv`` / ``.json`` into ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import shutil
+import sys
+
+import fmpy
+from fmpy import calloc, free
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2StepFinishedTYPE)
+
+DEG = math.pi / 180.0
+G0 = 9.80665
+
+SURFACES = ["aileronCommand[1]", "aileronCommand[2]", "elevatorCommand[1]",
+            "elevatorCommand[2]", "rudderCommand[1]", "rudderCommand[2]",
+            "motorTorqueCommand[1]", "motorTorqueCommand[2]"]
+STATE_NAMES = ["altitude", "velocity[1]", "velocity[2]", "velocity[3]", "quaternion[1]",
+               "quaternion[2]", "quaternion[3]", "quaternion[4]", "bodyRates[1]", "bodyRates[2]",
+               "bodyRates[3]", "shaftSpeed[1]", "shaftSpeed[2]"]
+OUTPUTS = ["latitude", "longitude", "altitude", "velocity[1]", "velocity[2]", "velocity[3]",
+           "eulerAngles[1]", "eulerAngles[2]", "eulerAngles[3]", "bodyRates[1]", "bodyRates[2]",
+           "bodyRates[3]", "trueAirspeed", "equivalentAirspeed", "alpha", "beta", "trackAngle",
+           "flightPathAngle", "kinematicAlpha", "specificEnergy", "loadFactor[3]",
+           "shaftSpeed[1]", "shaftSpeed[2]", "thrust[1]", "thrust[2]", "motorTorque[1]",
+           "motorTorque[2]", "stateOfCharge[1]", "stateOfCharge[2]", "solarPower[1]",
+           "solarPower[2]", "saturation[1]", "saturation[2]", "directIrradiance", "aileron[1]",
+           "aileron[2]", "elevator[1]", "rudder[1]", "gustSpeed"]
+TRIMS = ["trimAlpha", "trimSideslip", "trimAileron", "trimElevator", "trimRudder",
+         "trimShaftSpeed", "trimMotorTorque[1]", "trimMotorTorque[2]", "trimThrust"]
+
+
+def wrap(a):
+    """Angle to (−π, π]."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+class Flight:
+    """One ElhaspaFlight instance driven step by step."""
+
+    def __init__(self, path, params=None, integers=None, name="elhaspa"):
+        self.path = pathlib.Path(path)
+        self.md = fmpy.read_model_description(str(self.path))
+        self.unzipdir = fmpy.extract(str(self.path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(self._log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        cb.stepFinished = fmi2StepFinishedTYPE()
+        self._cb = cb
+        self.fmu.instantiate(callbacks=cb)
+        self.fmu.setupExperiment(startTime=0.0)
+        if integers:
+            self.fmu.setInteger([self.vr[k] for k in integers], list(integers.values()))
+        if params:
+            self.fmu.setReal([self.vr[k] for k in params], list(params.values()))
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.trim = dict(zip(TRIMS, self.get(TRIMS)))
+        self.time = 0.0
+        self.in_vr = [self.vr[n] for n in SURFACES]
+        self.out_vr = [self.vr[n] for n in OUTPUTS]
+        self._do_step = self.fmu._functions["fmi2DoStep"]
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append(message.decode("utf-8", "replace"))
+
+    def get(self, names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def set(self, values: dict):
+        self.fmu.setReal([self.vr[k] for k in values], list(values.values()))
+
+    def trim_commands(self):
+        t = self.trim
+        return [-t["trimAileron"], t["trimAileron"], t["trimElevator"], t["trimElevator"],
+                t["trimRudder"], t["trimRudder"], t["trimMotorTorque[1]"], t["trimMotorTorque[2]"]]
+
+    def outputs(self):
+        return dict(zip(OUTPUTS, self.fmu.getReal(self.out_vr)))
+
+    def step(self, h, commands):
+        self.fmu.setReal(self.in_vr, list(commands))
+        st = self._do_step(self.fmu.component, self.time, h, 1)
+        if st != 0:
+            raise RuntimeError(f"fmi2DoStep at t = {self.time} returned {st}: "
+                               + " | ".join(self.messages[-3:]))
+        self.time += h
+
+    def jacobian(self, unknowns, knowns):
+        """∂unknowns/∂knowns by fmi2GetDirectionalDerivative, one column per seed."""
+        n, m = len(unknowns), len(knowns)
+        uv = [self.vr[u] for u in unknowns]
+        kv = [self.vr[k] for k in knowns]
+        cols = []
+        for j in range(m):
+            seed = [1.0 if i == j else 0.0 for i in range(m)]
+            cols.append(self.fmu.getDirectionalDerivative(uv, kv, seed))
+        return [[cols[j][i] for j in range(m)] for i in range(n)]
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+@dataclasses.dataclass
+class Autopilot:
+    """Master-side autopilot: track hold through bank (aileron), a yaw damper
+    (rudder, washed out so the steady turn rate is not opposed), altitude hold
+    through pitch (elevator), airspeed hold through the motor torque.
+
+    Sign conventions of the FMU: a positive combined aileron (right trailing
+    edge down) rolls left, a positive elevator pitches down, a positive
+    rudder yaws left."""
+
+    trim: dict
+    track: float            # commanded track [rad]
+    altitude: float         # commanded altitude [m]
+    airspeed: float         # commanded true airspeed [m/s]
+    max_bank: float = 4.5 * DEG
+    k_track: float = 0.8    # bank per track error [rad/rad]
+    k_phi: float = 1.2      # aileron per bank error [rad/rad]
+    k_p: float = 0.6        # aileron per roll rate [rad/(rad/s)]
+    k_r: float = 1.5        # rudder per yaw-rate error [rad/(rad/s)]
+    k_h: float = 0.01       # pitch per altitude error [rad/m]
+    k_hdot: float = 0.03    # pitch per climb rate [rad/(m/s)]
+    max_dtheta: float = 6 * DEG
+    k_theta: float = 1.0    # elevator per pitch error [rad/rad]
+    k_q: float = 0.5        # elevator per pitch rate [rad/(rad/s)]
+    k_v: float = 1.5        # torque per airspeed error [N·m/(m/s)]
+    k_vi: float = 0.1       # integral [N·m/(m·s⁻¹·s)]
+    integral_v: float = 0.0
+    bank_override: float | None = None
+
+    def commands(self, y, dt):
+        t = self.trim
+        phi, theta = y["eulerAngles[1]"], y["eulerAngles[2]"]
+        p, q, r = y["bodyRates[1]"], y["bodyRates[2]"], y["bodyRates[3]"]
+        v = y["trueAirspeed"]
+        if self.bank_override is None:
+            bank = max(-self.max_bank, min(self.max_bank,
+                                           self.k_track * wrap(self.track - y["trackAngle"])))
+        else:
+            bank = self.bank_override
+        aileron = t["trimAileron"] - self.k_phi * (bank - phi) + self.k_p * p
+        r_turn = G0 * math.tan(phi) / max(v, 1.0)
+        rudder = t["trimRudder"] + self.k_r * (r - r_turn * math.cos(phi))
+        climb = -y["velocity[3]"]
+        dtheta = max(-self.max_dtheta, min(self.max_dtheta,
+                                           self.k_h * (self.altitude - y["altitude"]) - self.k_hdot * climb))
+        theta_c = t["trimAlpha"] + dtheta
+        elevator = t["trimElevator"] + self.k_theta * (theta - theta_c) + self.k_q * q
+        err_v = self.airspeed - v
+        self.integral_v += err_v * dt
+        torque = [t[f"trimMotorTorque[{k}]"] + self.k_v * err_v + self.k_vi * self.integral_v
+                  for k in (1, 2)]
+        lim = 25 * DEG
+        clip = lambda d: max(-lim, min(lim, d))
+        aileron, elevator, rudder = clip(aileron), clip(elevator), clip(rudder)
+        return [-aileron, aileron, elevator, elevator, rudder, rudder, torque[0], torque[1]]
+
+
+def record(rows, t, y):
+    rows.setdefault("time", []).append(t)
+    for k, v in y.items():
+        rows.setdefault(k, []).append(v)
+
+
+def fly_trim(path, seconds=600.0, h=0.01):
+    f = Flight(path)
+    try:
+        cmd = f.trim_commands()
+        rows = {}
+        record(rows, 0.0, f.outputs())
+        n = int(round(seconds / h))
+        for i in range(n):
+            f.step(h, cmd)
+            if (i + 1) % 100 == 0:
+                record(rows, f.time, f.outputs())
+        return rows, f.trim
+    finally:
+        f.close()
+
+
+def fly_turn(path, seconds=160.0, h=0.01, turn_at=10.0, params=None):
+    """The 180° turn: track command 0 → 180° (right turn) at ``turn_at``."""
+    f = Flight(path, params=params)
+    try:
+        y = f.outputs()
+        ap = Autopilot(trim=f.trim, track=y["trackAngle"], altitude=y["altitude"],
+                       airspeed=y["trueAirspeed"])
+        rows = {}
+        record(rows, 0.0, y)
+        n = int(round(seconds / h))
+        for i in range(n):
+            if f.time >= turn_at:
+                # Commanded as a right turn: track error +180° − ε.
+                ap.track = math.pi - 1e-6
+            f.step(h, ap.commands(y, h))
+            y = f.outputs()
+            if (i + 1) % 10 == 0:
+                record(rows, f.time, y)
+        return rows, f.trim
+    finally:
+        f.close()
+
+
+def fly_gust(path, seconds=40.0, h=0.01, amplitude=1.0, length=40.0, start=5.0):
+    """Trim inputs held (open loop), vertical 1-cosine gust."""
+    f = Flight(path, params={"gustAmplitude": amplitude, "gustLength": length,
+                             "gustStartTime": start})
+    try:
+        cmd = f.trim_commands()
+        rows = {}
+        record(rows, 0.0, f.outputs())
+        for i in range(int(round(seconds / h))):
+            f.step(h, cmd)
+            record(rows, f.time, f.outputs())
+        return rows, f.trim
+    finally:
+        f.close()
+
+
+def modes(path, params=None):
+    """Eigenvalues of ∂der(x)/∂x at trim (flight-mechanics states) and their
+    classification by the dominant motion of each eigenvector."""
+    import numpy as np
+    f = Flight(path, params=params)
+    try:
+        a = np.array(f.jacobian([f"der({s})" for s in STATE_NAMES], STATE_NAMES))
+    finally:
+        f.close()
+    w, v = np.linalg.eig(a)
+    out = []
+    for k, lam in enumerate(w):
+        vec = v[:, k]
+        mag = np.abs(vec)
+        lon = mag[[0, 1, 3, 6, 9]].sum()   # altitude, v_N, v_D, q2 (pitch), q
+        lat = mag[[2, 5, 7, 8, 10]].sum()   # v_E, q1 (roll), q3 (yaw), p, r
+        out.append({"re": float(lam.real), "im": float(lam.imag),
+                    "longitudinal_share": float(lon / (lon + lat + 1e-300)),
+                    "roll_rate_share": float(mag[8] / (mag.sum() + 1e-300))})
+    return out, a
+
+
+def classify(eigs):
+    """Names the classical modes among the eigenvalues (heading at north,
+    so the lateral states are v_E, roll, yaw)."""
+    named = {}
+    osc = [e for e in eigs if e["im"] > 1e-6]
+    real = [e for e in eigs if abs(e["im"]) <= 1e-6]
+    lon_osc = sorted([e for e in osc if e["longitudinal_share"] > 0.5], key=lambda e: -e["im"])
+    lat_osc = sorted([e for e in osc if e["longitudinal_share"] <= 0.5], key=lambda e: -e["im"])
+    if lon_osc:
+        named["short period"] = lon_osc[0]
+        if len(lon_osc) > 1:
+            named["phugoid"] = lon_osc[-1]
+    if lat_osc:
+        named["Dutch roll"] = lat_osc[0]
+    lat_real = sorted([e for e in real if e["longitudinal_share"] <= 0.5 and abs(e["re"]) > 1e-9],
+                      key=lambda e: e["re"])
+    if lat_real:
+        named["roll"] = lat_real[0]
+        if len(lat_real) > 1:
+            named["spiral"] = lat_real[-1]
+    return named
+
+
+def describe(e):
+    lam = complex(e["re"], e["im"])
+    wn = abs(lam)
+    if e["im"] > 1e-9:
+        return f"{lam.real:.4f} ± {lam.imag:.4f}j 1/s: ω_n {wn:.3f} rad/s, ζ {-lam.real / wn:.3f}, period {2 * math.pi / lam.imag:.1f} s"
+    return f"{lam.real:.4f} 1/s: time constant {(-1 / lam.real if lam.real else math.inf):.2f} s"
+
+
+def plot_turn(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    t = rows["time"]
+    ax[0].plot(t, [a / DEG for a in rows["trackAngle"]])
+    ax[0].set_ylabel("track angle [deg]")
+    ax[0].set_title("ELHASPA 180° turn at 15 km (cf. seed Fig. 8)")
+    ax[1].plot(t, [a / DEG for a in rows["eulerAngles[1]"]])
+    ax[1].set_ylabel("roll angle [deg]")
+    ax[2].plot(t, [a / DEG for a in rows["beta"]], label="sideslip")
+    ax[2].plot(t, [a / DEG for a in rows["aileron[2]"]], label="right aileron")
+    ax[2].set_ylabel("[deg]")
+    ax[2].legend(fontsize=8)
+    ax[2].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_gust(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    t = rows["time"]
+    ax[0].plot(t, [a / DEG for a in rows["alpha"]], label="aerodynamic")
+    ax[0].plot(t, [a / DEG for a in rows["kinematicAlpha"]], label="kinematic")
+    ax[0].set_ylabel("angle of attack [deg]")
+    ax[0].legend(fontsize=8)
+    ax[0].set_title("Rigid ELHASPA in a vertical 1-cosine gust (cf. seed Fig. 10)")
+    ax[1].plot(t, rows["gustSpeed"])
+    ax[1].set_ylabel("upward gust [m/s]")
+    ax[1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu-dir", default=os.environ.get("FMU_DIR", "target/fmu"))
+    ap.add_argument("--out", default="out")
+    ap.add_argument("--cases", default="trim,turn,gust,modes")
+    args = ap.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = pathlib.Path(args.fmu_dir) / "ElhaspaFlight.fmu"
+    report = {}
+    cases = args.cases.split(",")
+    if "trim" in cases:
+        rows, trim = fly_trim(path)
+        report["trim"] = {k: v for k, v in trim.items()}
+        dev = {k: max(abs(v - rows[k][0]) for v in rows[k]) for k in
+               ("altitude", "trueAirspeed", "eulerAngles[1]", "eulerAngles[2]")}
+        report["trim_600s_max_deviation"] = dev
+        print("trim:", {k: round(v, 6) for k, v in trim.items()})
+        print("600 s with trim inputs, largest deviation:", dev)
+    if "turn" in cases:
+        rows, _ = fly_turn(path)
+        plot_turn(rows, out / "elhaspa_turn.png")
+        t180 = next((t for t, a in zip(rows["time"], rows["trackAngle"])
+                     if abs(wrap(a - math.pi)) < 2 * DEG), None)
+        report["turn"] = {"time_to_180_s": t180,
+                          "max_bank_deg": max(abs(a) for a in rows["eulerAngles[1]"]) / DEG,
+                          "min_sideslip_deg": min(rows["beta"]) / DEG,
+                          "max_sideslip_deg": max(rows["beta"]) / DEG,
+                          "altitude_range_m": [min(rows["altitude"]), max(rows["altitude"])]}
+        print("turn:", report["turn"])
+    if "gust" in cases:
+        rows, _ = fly_gust(path)
+        plot_gust(rows, out / "elhaspa_gust.png")
+        report["gust"] = {"max_alpha_deg": max(rows["alpha"]) / DEG,
+                          "trim_alpha_deg": rows["alpha"][0] / DEG}
+        print("gust:", report["gust"])
+    if "modes" in cases:
+        eigs, _ = modes(path)
+        named = classify(eigs)
+        report["modes"] = {k: describe(v) for k, v in named.items()}
+        report["eigenvalues"] = eigs
+        for k, v in named.items():
+            print(f"  {k}: {describe(v)}")
+    (out / "elhaspa_flight.json").write_text(json.dumps(report, indent=2))
+    print(f"wrote {out / 'elhaspa_flight.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
