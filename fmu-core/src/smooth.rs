@@ -122,6 +122,10 @@ pub fn smooth_sign(x: f64, w: f64) -> f64 {
     x / x.hypot(w)
 }
 
+/// Distance from a knee, in widths, beyond which [`smooth_clamp`] returns `x`
+/// itself: its corrections there are below `e^{−40}·w = 4.3e-18·w`.
+pub const CLAMP_CUTOFF: f64 = 40.0;
+
 /// Smooth saturation of `x` to `[lo, hi]` (requires `lo ≤ hi`):
 ///
 /// `smooth_clamp(x, lo, hi, w) = lo + softplus(x − lo, w) − softplus(x − hi, w)`
@@ -147,6 +151,10 @@ pub fn smooth_clamp(x: f64, lo: f64, hi: f64, w: f64) -> f64 {
         lo + softplus(x - lo, w) - softplus(x - hi, w)
     } else if x > hi {
         hi - softplus(hi - x, w) + softplus(lo - x, w)
+    } else if x - lo > CLAMP_CUTOFF * w && hi - x > CLAMP_CUTOFF * w {
+        // Far inside both knees the corrections below are under 4.3e-18·w:
+        // skip their exponentials (this sits in models' inner loops).
+        x
     } else {
         // Inside: x minus two small corrections, so that x far from both
         // ends comes back exactly (and 0 stays 0 for symmetric limits).

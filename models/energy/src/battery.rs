@@ -133,9 +133,9 @@ impl Battery {
             RESISTANCE_C_RATE[0],
             RESISTANCE_C_RATE[RESISTANCE_C_RATE.len() - 1],
         );
-        let c_rate = clamp_inside(i * 3600.0 / self.capacity, c0 - 0.2, c1 + 0.2, 0.02);
+        let c_rate = smooth_clamp(i * 3600.0 / self.capacity, c0 - 0.2, c1 + 0.2, 0.02);
         t.resistance
-            .eval(clamp_inside(soc, s0 - 0.1, s1 + 0.1, 0.01), c_rate)
+            .eval(smooth_clamp(soc, s0 - 0.1, s1 + 0.1, 0.01), c_rate)
     }
 
     /// `dSOC/dt` [1/s] for current `i` [A] (positive discharging).
@@ -177,17 +177,6 @@ impl Battery {
             bus_voltage: voc - r * i,
             inner_resistance: r_inner,
         })
-    }
-}
-
-/// `smooth_clamp`, with its corrections (below 4e-18·w) skipped when `x` is
-/// 40 widths inside both ends: the clamp sits in the battery's inner loop.
-#[inline]
-fn clamp_inside(x: f64, lo: f64, hi: f64, w: f64) -> f64 {
-    if x > lo + 40.0 * w && x < hi - 40.0 * w {
-        x
-    } else {
-        smooth_clamp(x, lo, hi, w)
     }
 }
 
