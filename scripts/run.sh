@@ -7,7 +7,10 @@
 #  - fly PointMass alone (trimmed cruise, 1000 m climb, 90 degree turn):
 #    out/pointmass_flight.csv, out/pointmass_flight.png;
 #  - ELHASPA's 24-hour energy balance at 15 km (ElhaspaEnergy, 10 s steps):
-#    out/elhaspa_energy.png, out/elhaspa_energy.json, one CSV per date.
+#    out/elhaspa_energy.png, out/elhaspa_energy.json, one CSV per date;
+#  - ElhaspaFlight: trim hold, 180 degree turn, gust, modes, 24 h circling:
+#    out/elhaspa_turn.png, out/elhaspa_gust.png, out/elhaspa_day.png,
+#    out/elhaspa_flight.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,3 +19,4 @@ cargo run --release -q -p fmu-export -- build --all
 python -m scripts.mission.run --fmu-dir "$FMU_DIR" --out out
 python scripts/fly_pointmass.py --fmu "$FMU_DIR/PointMass.fmu" --out out
 python -m scripts.elhaspa.energy_balance --fmu-dir "$FMU_DIR" --out out
+python -m scripts.elhaspa.flight --fmu-dir "$FMU_DIR" --out out

@@ -234,3 +234,16 @@ def test_broken_data_file_is_refused_at_instantiation(path, tmp_path):
         s.instantiate(callbacks=cb)
     assert any("version 7" in m for m in messages), messages
     s.freeLibrary()
+
+
+def test_the_autopilot_holds_a_circle_and_the_battery_charges(path):
+    # 20 min around noon at 15 km from a half-full battery: the circle and the
+    # altitude are held, the sun charges the batteries.
+    rows, _ = fl.fly_circle(path, hours=1 / 3, start_hour=11.0, soc0=0.5, every=25)
+    assert rows["ended"] is None
+    assert max(abs(r - 1000.0) for r in rows["radius"][10:]) < 20.0
+    assert max(abs(h - 15000.0) for h in rows["altitude"]) < 5.0
+    for k in (1, 2):
+        soc = rows[f"stateOfCharge[{k}]"]
+        assert soc[-1] > soc[0] + 0.05, soc[-1]
+        assert max(rows[f"solarPower[{k}]"]) > 500.0

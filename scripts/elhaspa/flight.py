@@ -256,6 +256,82 @@ def fly_gust(path, seconds=40.0, h=0.01, amplitude=1.0, length=40.0, start=5.0):
         f.close()
 
 
+EARTH_RADIUS = 6_371_000.0
+
+
+def fly_circle(path, hours=24.0, h=0.2, radius=1000.0, start_hour=0.0, date=(2013, 6, 21),
+               every=50, solver_step=0.02, soc0=1.0):
+    """Circling at the trim altitude around the start point with the
+    autopilot: the track command follows the tangent of a clockwise circle of
+    ``radius`` with a radial correction, the bank has the circle's
+    feed-forward. Communication step ``h`` (the autopilot's sample time),
+    the FMU's RK4 at ``solver_step``. Records every ``every``-th step."""
+    params = {"startHourUTC": start_hour, "solverStep": solver_step,
+              "stateOfCharge0[1]": soc0, "stateOfCharge0[2]": soc0}
+    integers = dict(zip(("startYear", "startMonth", "startDay"), date))
+    f = Flight(path, params=params, integers=integers)
+    try:
+        y = f.outputs()
+        lat0, lon0 = y["latitude"], y["longitude"]
+        # Centre 90° right of the initial track, so the start lies on the circle.
+        c_n = radius * math.cos(y["trackAngle"] + math.pi / 2)
+        c_e = radius * math.sin(y["trackAngle"] + math.pi / 2)
+        ap = Autopilot(trim=f.trim, track=y["trackAngle"], altitude=y["altitude"],
+                       airspeed=y["trueAirspeed"], max_bank=8 * DEG)
+        v = y["trueAirspeed"]
+        bank_ff = math.atan(v * v / (G0 * radius))
+        rows = {}
+        record(rows, 0.0, y)
+        rows.setdefault("radius", []).append(radius)
+        n = int(round(hours * 3600.0 / h))
+        rows["ended"] = None
+        for i in range(n):
+            north = (y["latitude"] - lat0) * EARTH_RADIUS - c_n
+            east = (y["longitude"] - lon0) * EARTH_RADIUS * math.cos(lat0) - c_e
+            d = math.hypot(north, east)
+            bearing = math.atan2(east, north)   # from the centre to the aircraft
+            track_c = bearing + math.pi / 2 + math.atan(0.01 * (d - radius))
+            err = wrap(track_c - y["trackAngle"])
+            ap.bank_override = max(-8 * DEG, min(8 * DEG, bank_ff + 0.8 * err))
+            try:
+                f.step(h, ap.commands(y, h))
+            except RuntimeError as e:  # a discarded step: a battery ran empty
+                rows["ended"] = str(e)
+                break
+            y = f.outputs()
+            if (i + 1) % every == 0:
+                record(rows, f.time, y)
+                rows["radius"].append(d)
+        return rows, f.trim
+    finally:
+        f.close()
+
+
+def plot_day(rows, path, title):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(4, 1, figsize=(8, 10), sharex=True)
+    t = [x / 3600 for x in rows["time"]]
+    ax[0].plot(t, rows["directIrradiance"], color="tab:orange")
+    ax[0].set_ylabel("direct irradiance [W/m²]")
+    ax[0].set_title(title)
+    for k, col in ((1, "tab:blue"), (2, "tab:red")):
+        side = "left" if k == 1 else "right"
+        ax[1].plot(t, rows[f"solarPower[{k}]"], color=col, lw=0.5, label=side)
+        ax[2].plot(t, rows[f"stateOfCharge[{k}]"], color=col, label=side)
+        ax[3].plot(t, rows[f"saturation[{k}]"], color=col, lw=0.5, label=side)
+    ax[1].set_ylabel("solar power [W]")
+    ax[2].set_ylabel("state of charge [-]")
+    ax[3].set_ylabel("saturation [-]")
+    ax[3].set_xlabel("time [h UTC]")
+    for a in ax[1:]:
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def modes(path, params=None):
     """Eigenvalues of ∂der(x)/∂x at trim (flight-mechanics states) and their
     classification by the dominant motion of each eigenvector."""
@@ -354,7 +430,8 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu-dir", default=os.environ.get("FMU_DIR", "target/fmu"))
     ap.add_argument("--out", default="out")
-    ap.add_argument("--cases", default="trim,turn,gust,modes")
+    ap.add_argument("--cases", default="trim,turn,gust,modes,day")
+    ap.add_argument("--day-hours", type=float, default=24.0)
     args = ap.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -393,6 +470,23 @@ def main(argv=None):
         report["eigenvalues"] = eigs
         for k, v in named.items():
             print(f"  {k}: {describe(v)}")
+    if "day" in cases:
+        rows, _ = fly_circle(path, hours=args.day_hours)
+        plot_day(rows, out / "elhaspa_day.png",
+                 "ELHASPA circling at 15 km over Oberpfaffenhofen, 2013-06-21 (6DOF + energy)")
+        with open(out / "elhaspa_day.csv", "w") as fcsv:
+            keys = [k for k in rows if k != "ended"]
+            fcsv.write(",".join(keys) + "\n")
+            for i in range(len(rows["time"])):
+                fcsv.write(",".join(repr(rows[k][i]) for k in keys) + "\n")
+        report["day"] = {"hours": args.day_hours, "ended": rows["ended"],
+                         "flown_hours": rows["time"][-1] / 3600.0,
+                         "min_state_of_charge": [min(rows[f"stateOfCharge[{k}]"]) for k in (1, 2)],
+                         "final_state_of_charge": [rows[f"stateOfCharge[{k}]"][-1] for k in (1, 2)],
+                         "max_saturation": [max(rows[f"saturation[{k}]"]) for k in (1, 2)],
+                         "altitude_range_m": [min(rows["altitude"]), max(rows["altitude"])],
+                         "radius_range_m": [min(rows["radius"]), max(rows["radius"])]}
+        print("day:", report["day"])
     (out / "elhaspa_flight.json").write_text(json.dumps(report, indent=2))
     print(f"wrote {out / 'elhaspa_flight.json'}")
     return 0
