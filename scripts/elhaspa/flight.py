@@ -333,47 +333,68 @@ def plot_day(rows, path, title):
 
 
 def modes(path, params=None):
-    """Eigenvalues of ∂der(x)/∂x at trim (flight-mechanics states) and their
-    classification by the dominant motion of each eigenvector."""
+    """Eigenvalues of ∂der(x)/∂x at trim (flight-mechanics states: altitude,
+    NED velocity, quaternion, body rates, shaft speeds), each with the shares
+    of its eigenvector that classify it."""
     import numpy as np
     f = Flight(path, params=params)
     try:
         a = np.array(f.jacobian([f"der({s})" for s in STATE_NAMES], STATE_NAMES))
+        q = np.array(f.get(["quaternion[1]", "quaternion[2]", "quaternion[3]", "quaternion[4]"]))
     finally:
         f.close()
     w, v = np.linalg.eig(a)
+    # Typical sizes of the states' motions, to compare their shares of an
+    # eigenvector: 10 m, 1 m/s, 0.005 (about 0.6° of attitude), 0.01 rad/s,
+    # 5 rad/s of shaft speed.
+    scale = np.array([10.0, 1.0, 1.0, 1.0, 0.005, 0.005, 0.005, 0.005, 0.01, 0.01, 0.01, 5.0, 5.0])
     out = []
     for k, lam in enumerate(w):
-        vec = v[:, k]
+        vec = v[:, k] / scale
+        vec = vec / np.linalg.norm(vec)
         mag = np.abs(vec)
-        lon = mag[[0, 1, 3, 6, 9]].sum()   # altitude, v_N, v_D, q2 (pitch), q
-        lat = mag[[2, 5, 7, 8, 10]].sum()   # v_E, q1 (roll), q3 (yaw), p, r
+        dq = v[4:8, k]
+        # Quaternion part split into its norm (radial) and attitude parts.
+        radial = abs(np.vdot(q / np.linalg.norm(q), dq))
+        attitude = np.sqrt(max(np.linalg.norm(dq) ** 2 - radial ** 2, 0.0))
+        # Heading north: longitudinal = altitude, v_N, v_D, pitch (q2), q;
+        # lateral = v_E, roll (q1), yaw (q3), p, r.
+        lon = mag[[0, 1, 3, 6, 9]].sum()
+        lat = mag[[2, 5, 7, 8, 10]].sum()
         out.append({"re": float(lam.real), "im": float(lam.imag),
                     "longitudinal_share": float(lon / (lon + lat + 1e-300)),
-                    "roll_rate_share": float(mag[8] / (mag.sum() + 1e-300))})
+                    "shaft_share": float(mag[11:13].sum()),
+                    "norm_share": float(radial / (radial + attitude + 1e-300)),
+                    "roll_rate_share": float(mag[8])})
     return out, a
 
 
 def classify(eigs):
-    """Names the classical modes among the eigenvalues (heading at north,
-    so the lateral states are v_E, roll, yaw)."""
+    """Names the classical modes among the eigenvalues (at heading north)."""
     named = {}
-    osc = [e for e in eigs if e["im"] > 1e-6]
-    real = [e for e in eigs if abs(e["im"]) <= 1e-6]
+    body = [e for e in eigs if e["shaft_share"] < 0.5 and e["norm_share"] < 0.5]
+    osc = [e for e in body if e["im"] > 1e-6]
+    real = [e for e in body if abs(e["im"]) <= 1e-6]
     lon_osc = sorted([e for e in osc if e["longitudinal_share"] > 0.5], key=lambda e: -e["im"])
     lat_osc = sorted([e for e in osc if e["longitudinal_share"] <= 0.5], key=lambda e: -e["im"])
     if lon_osc:
         named["short period"] = lon_osc[0]
-        if len(lon_osc) > 1:
-            named["phugoid"] = lon_osc[-1]
+    if len(lon_osc) > 1:
+        named["phugoid"] = lon_osc[-1]
     if lat_osc:
         named["Dutch roll"] = lat_osc[0]
-    lat_real = sorted([e for e in real if e["longitudinal_share"] <= 0.5 and abs(e["re"]) > 1e-9],
-                      key=lambda e: e["re"])
-    if lat_real:
+    lat_real = sorted([e for e in real if e["longitudinal_share"] <= 0.5], key=lambda e: e["re"])
+    if lat_real and lat_real[0]["re"] < -1.0:
         named["roll"] = lat_real[0]
-        if len(lat_real) > 1:
-            named["spiral"] = lat_real[-1]
+    # The spiral: the slowest lateral motion, real, or (as here, where it
+    # couples with the heading of a velocity-state model) a very slow pair.
+    slow = [e for e in body if e["longitudinal_share"] <= 0.5 and abs(complex(e["re"], e["im"])) < 0.2
+            and e["im"] >= 0 and e is not named.get("Dutch roll")]
+    if slow:
+        named["spiral"] = max(slow, key=lambda e: abs(e["re"]) if e["im"] == 0 else -e["im"])
+    shafts = [e for e in eigs if e["shaft_share"] >= 0.5]
+    if shafts:
+        named["propeller shafts"] = min(shafts, key=lambda e: abs(e["re"]))
     return named
 
 
