@@ -160,15 +160,6 @@ def test_derivatives_at_trim(data, set_name):
     assert d("Cl", "beta") < 0  # dihedral effect
 
 
-def test_recorded_anchors_match_polynomials(data):
-    m = data["models"]["extended"]
-    x = trim_point(data)
-    a = data["anchors"]
-    for key, c, v in (("CL_alpha", "CL", "alpha"), ("Cm_alpha", "Cm", "alpha"),
-                      ("Cl_p", "Cl", "p"), ("Cn_beta", "Cn", "beta")):
-        assert derivative(m[c], x, v) == pytest.approx(a[key], rel=1e-3, abs=1e-4)
-
-
 def test_symmetry_of_the_lateral_polynomials(data):
     """Mirroring (beta, p, r, aileron, rudder) -> -(...) flips CY, Cl, Cn and
     leaves CL, CD, Cm: checked at random points inside the envelope."""

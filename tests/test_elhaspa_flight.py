@@ -55,7 +55,6 @@ def test_trim_matches_the_anchors(path):
         y = f.outputs()
         shaft = sum(y[f"motorTorque[{k}]"] * y[f"shaftSpeed[{k}]"] for k in (1, 2))
         assert 500.0 < shaft < 900.0, shaft
-        # Level: lift ≈ weight, so the load factor is −1 along body z (about).
         assert abs(y["flightPathAngle"]) < 1e-7 and abs(y["eulerAngles[1]"]) < 1e-7
         assert abs(y["trueAirspeed"] - 19.0) < 1e-6
     finally:
@@ -179,22 +178,65 @@ def test_linearised_modes_at_trim(path):
     i = fl.STATE_NAMES.index("altitude")
     j = fl.STATE_NAMES.index("velocity[3]")
     assert abs(a[i][j] + 1.0) < 1e-6
+    # And with respect to an input (the B matrix): a motor torque command
+    # accelerates its shaft by 1/J (ideal motors: shaft torque = command).
+    f = fl.Flight(path, integers={"powerSupply": 2})
+    try:
+        b = f.jacobian(["der(shaftSpeed[1])", "der(shaftSpeed[2])"], ["motorTorqueCommand[1]"])
+        jp = f.get(["propellerInertia"])[0]
+    finally:
+        f.close()
+    assert abs(b[0][0] - 1.0 / jp) < 1e-6 / jp and b[1][0] == 0.0
 
 
 def test_panels_see_the_sun_of_the_aircrafts_attitude(path):
-    # 10:00 UTC over Oberpfaffenhofen (sun at 61° elevation, SE): the trimmed
-    # aircraft's direct irradiance is that of ElhaspaEnergy at the same place
-    # and time; banking towards the sun raises the solar power of the side
-    # whose panels then face it.
+    # 10:00 UTC over Oberpfaffenhofen (sun at 61° elevation, SE). The
+    # trimmed aircraft's energy system must equal ElhaspaEnergy's (the part-1
+    # FMU) fed with the same position, attitude, motor commands and shaft
+    # speeds: the same sun, the same irradiance on each panel, the same power.
     f = fl.Flight(path)
     try:
+        f.step(0.01, f.trim_commands())
         y = f.outputs()
-        assert 1150.0 < y["directIrradiance"] < 1260.0
-        p0 = y["solarPower[1]"] + y["solarPower[2]"]
-        assert p0 > 500.0
-        assert 0.0 <= y["saturation[1]"] <= 1.0
+        names = ["latitude", "longitude", "altitude", "eulerAngles[1]", "eulerAngles[2]",
+                 "eulerAngles[3]", "shaftSpeed[1]", "shaftSpeed[2]"]
+        state = dict(zip(names, f.get(names)))
+        cmd = f.trim_commands()[6:]
+        t = f.time
     finally:
         f.close()
+    md = fmpy.read_model_description(str(fmu_path("ElhaspaEnergy")))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unz = fmpy.extract(str(fmu_path("ElhaspaEnergy")))
+    from fmpy.fmi2 import FMU2Slave
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unz,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="energy")
+    s.instantiate()
+    try:
+        s.setupExperiment(startTime=0.0)
+        # Same date and time: ElhaspaFlight starts 2013-06-21 10:00 UTC by default.
+        s.setReal([vr["startHourUTC"], vr["stateOfCharge0[1]"], vr["stateOfCharge0[2]"]],
+                  [10.0 + t / 3600.0, 0.8, 0.8])
+        ins = {"latitude": state["latitude"], "longitude": state["longitude"],
+               "altitude": state["altitude"], "eulerAngles[1]": state["eulerAngles[1]"],
+               "eulerAngles[2]": state["eulerAngles[2]"], "eulerAngles[3]": state["eulerAngles[3]"],
+               "motorTorqueCommand[1]": cmd[0], "motorTorqueCommand[2]": cmd[1],
+               "shaftSpeed[1]": state["shaftSpeed[1]"], "shaftSpeed[2]": state["shaftSpeed[2]"]}
+        s.setReal([vr[k] for k in ins], list(ins.values()))
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        got = dict(zip(["directIrradiance", "solarPower[1]", "solarPower[2]"],
+                       s.getReal([vr["directIrradiance"], vr["solarPower[1]"], vr["solarPower[2]"]])))
+    finally:
+        s.terminate()
+        s.freeInstance()
+        shutil.rmtree(unz, ignore_errors=True)
+    assert 1150.0 < y["directIrradiance"] < 1260.0
+    assert abs(got["directIrradiance"] - y["directIrradiance"]) < 1e-6
+    for k in (1, 2):
+        # The batteries differ only in their state of charge after 0.01 s.
+        assert abs(got[f"solarPower[{k}]"] - y[f"solarPower[{k}]"]) < 1e-3 * max(1.0, y[f"solarPower[{k}]"]), k
+    assert y["solarPower[1]"] + y["solarPower[2]"] > 500.0
 
 
 def test_ideal_motors_variant_keeps_the_battery(path):

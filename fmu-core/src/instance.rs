@@ -1071,9 +1071,13 @@ impl<M: Model> Instance<M> {
             out.iter_mut().for_each(|o| *o = 0.0);
             return Ok(Status::Ok);
         }
+        // The size of the knowns that are actually perturbed (a one-hot seed
+        // must not take its step from an unrelated large known).
         let x_max = known_access
             .iter()
-            .fold(0.0_f64, |m, f| m.max(f(&mut self.rt.model).abs()));
+            .zip(dv)
+            .filter(|(_, d)| **d != 0.0)
+            .fold(0.0_f64, |m, (f, _)| m.max(f(&mut self.rt.model).abs()));
         // Central differences: step ~ cbrt(machine epsilon) relative to the knowns.
         let eps = 6e-6 * x_max.max(1.0) / dv_max;
         if !eps.is_finite() || eps == 0.0 {

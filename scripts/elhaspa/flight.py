@@ -141,7 +141,8 @@ class Flight:
 @dataclasses.dataclass
 class Autopilot:
     """Master-side autopilot: track hold through bank (aileron), a yaw damper
-    (rudder, washed out so the steady turn rate is not opposed), altitude hold
+    (rudder, on the yaw rate minus the coordinated turn rate g·tanφ/V, so the
+    steady turn is not opposed), altitude hold
     through pitch (elevator), airspeed hold through the motor torque.
 
     Sign conventions of the FMU: a positive combined aileron (right trailing
@@ -411,8 +412,9 @@ def plot_turn(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    import numpy as np
     t = rows["time"]
-    ax[0].plot(t, [a / DEG for a in rows["trackAngle"]])
+    ax[0].plot(t, np.degrees(np.unwrap(rows["trackAngle"])))
     ax[0].set_ylabel("track angle [deg]")
     ax[0].set_title("ELHASPA 180° turn at 15 km (cf. seed Fig. 8)")
     ax[1].plot(t, [a / DEG for a in rows["eulerAngles[1]"]])

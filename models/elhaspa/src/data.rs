@@ -91,6 +91,34 @@ impl AeroSet {
         }
     }
 
+    /// `Σ_i ∂c/∂x_i · d_i` for the six coefficients at the point of `pw`.
+    fn gradient(&self, pw: &[[f64; MAX_EXPONENT + 1]; 8], d: &[f64; 8]) -> [f64; 6] {
+        let mut out = [0.0; 6];
+        let mut start = 0usize;
+        for (row, &end) in self.rows.iter().zip(&self.ends) {
+            let factors = &self.factors[start..end as usize];
+            start = end as usize;
+            let mut dm = 0.0;
+            for (j, &(i, e)) in factors.iter().enumerate() {
+                if d[i as usize] == 0.0 {
+                    continue;
+                }
+                // ∂/∂x_i of x_i^e · (the other factors).
+                let mut t = f64::from(e) * pw[i as usize][e as usize - 1];
+                for (k, &(i2, e2)) in factors.iter().enumerate() {
+                    if k != j {
+                        t *= pw[i2 as usize][e2 as usize];
+                    }
+                }
+                dm += t * d[i as usize];
+            }
+            for c in 0..6 {
+                out[c] += row[c] * dm;
+            }
+        }
+        out
+    }
+
     /// The six coefficients with the powers `pw[i][e] = x_i^e` precomputed.
     #[inline]
     fn eval(&self, pw: &[[f64; MAX_EXPONENT + 1]; 8]) -> [f64; 6] {
@@ -150,27 +178,35 @@ pub struct Coefficients {
 pub const ENVELOPE_CLAMP_WIDTH: f64 = 0.02;
 
 impl AeroData {
-    /// The coefficients of `set` at `x` (the variables of [`VARIABLES`]),
-    /// each variable first smoothly clamped to the sampled envelope (width
-    /// 2 % of its range): a polynomial fit must not be evaluated far
-    /// outside the points it was fitted to.
+    /// The coefficients of `set` at `x` (the variables of [`VARIABLES`]).
+    ///
+    /// A polynomial fit must not be evaluated far outside the points it was
+    /// fitted to, so each variable is smoothly clamped to the sampled
+    /// envelope (width 2 % of its range). Beyond it the angle of attack is
+    /// held (the lift stays at its edge value, like a stall plateau), while
+    /// β, the rates and the controls continue linearly with the gradient at
+    /// the edge: roll and yaw damping, weathercock stability and control
+    /// power do not vanish in a hard manoeuvre. C¹ throughout.
     pub fn coefficients(&self, set: &AeroSet, x: [f64; 8]) -> Coefficients {
         let mut pw = [[1.0; MAX_EXPONENT + 1]; 8];
+        let mut beyond = [0.0; 8];
         for i in 0..8 {
             let (lo, hi) = self.envelope[i];
-            let w = ENVELOPE_CLAMP_WIDTH * (hi - lo);
-            // Well inside (40 widths from both ends) the clamp's corrections
-            // are below 4e-18·w: skip their exponentials.
-            let xi = if x[i] > lo + 40.0 * w && x[i] < hi - 40.0 * w {
-                x[i]
-            } else {
-                smooth_clamp(x[i], lo, hi, w)
-            };
+            let xi = smooth_clamp(x[i], lo, hi, ENVELOPE_CLAMP_WIDTH * (hi - lo));
+            if i != 0 {
+                beyond[i] = x[i] - xi;
+            }
             for e in 1..=self.max_exponent {
                 pw[i][e] = pw[i][e - 1] * xi;
             }
         }
-        let c = set.eval(&pw);
+        let mut c = set.eval(&pw);
+        if beyond.iter().any(|d| *d != 0.0) {
+            let g = set.gradient(&pw, &beyond);
+            for k in 0..6 {
+                c[k] += g[k];
+            }
+        }
         Coefficients {
             cl: c[0],
             cd: c[1],

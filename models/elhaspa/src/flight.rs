@@ -73,7 +73,8 @@ impl Default for Airframe {
     /// Izz 2600, Ixz 0 kg·m². Propellers 1.8 m at the fuselage noses (the
     /// hubs of scripts/aero/geometry.py, 1.98 m ahead of the CG),
     /// counter-rotating, 0.12 kg·m² with the rotor. Actuators 40 rad/s,
-    /// ζ = 0.7, ±25°, ±60°/s (hobby-class servos).
+    /// ζ = 0.7, ±20° (the deflections the aerodynamic data were sampled
+    /// over), ±60°/s (hobby-class servos).
     fn default() -> Self {
         Airframe {
             mass: 100.0,
@@ -83,7 +84,7 @@ impl Default for Airframe {
             propeller_spin: [-1.0, 1.0],
             actuator_frequency: 40.0,
             actuator_damping: 0.7,
-            deflection_limit: 25f64.to_radians(),
+            deflection_limit: 20f64.to_radians(),
             rate_limit: 60f64.to_radians(),
         }
     }
@@ -252,7 +253,8 @@ pub fn quaternion(e: [f64; 3]) -> [f64; 4] {
     ]
 }
 
-fn mul(c: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+/// `c · v`.
+pub fn mul(c: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [
         c[0][0] * v[0] + c[0][1] * v[1] + c[0][2] * v[2],
         c[1][0] * v[0] + c[1][1] * v[1] + c[1][2] * v[2],
@@ -260,7 +262,8 @@ fn mul(c: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn mul_t(c: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+/// `cᵀ · v`.
+pub fn mul_t(c: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [
         c[0][0] * v[0] + c[1][0] * v[1] + c[2][0] * v[2],
         c[0][1] * v[0] + c[1][1] * v[1] + c[2][1] * v[2],

@@ -28,7 +28,7 @@ use data::{AeroData, PropellerData, AERO_FILE, PROPELLER_FILE};
 use energy::battery::BatteryTables;
 use energy::declare::HasEnergySystem;
 use energy::{Harvest, Side, PANELS};
-use environment::solar::{ned_to_body, panel_irradiance, solar_state, AirmassModel};
+use environment::solar::{panel_irradiance, solar_state, AirmassModel};
 use environment::sun::Epoch;
 use environment::{Atmosphere, SmoothIsa};
 use flight::{ix, Airframe, Context, Eval, Gust, Inputs, Supply, N};
@@ -328,8 +328,7 @@ impl ElhaspaFlight {
             self.x[ix::Q + 2],
             self.x[ix::Q + 3],
         ];
-        let e = flight::euler(&flight::dcm(q));
-        let s_b = ned_to_body(e, sun.sun_ned);
+        let s_b = flight::mul(&flight::dcm(q), sun.sun_ned);
         for k in 0..2 {
             let mut g = [0.0; PANELS];
             for (j, p) in self.sides[k].panels.iter().enumerate() {
@@ -345,6 +344,17 @@ impl ElhaspaFlight {
         let ctx = self.context(aero, prop, self.supply());
         let mut dx = [0.0; N];
         let e = flight::evaluate(&ctx, t, &self.x, &mut dx)?;
+        // The outputs use the held inputs (no direct feedthrough); the state
+        // derivatives are those at the current state and the current inputs
+        // (the ModelStructure lets them depend on both), so when a master
+        // has set inputs since the last step, evaluate them again.
+        if self.u != self.u_held {
+            let ctx_now = Context {
+                inputs: &self.u,
+                ..ctx
+            };
+            flight::evaluate(&ctx_now, t, &self.x, &mut dx)?;
+        }
         self.y = outputs(
             &self.x,
             &e,
@@ -428,12 +438,11 @@ impl ElhaspaFlight {
             i.airspeed * alpha.sin() * beta.cos(),
         ];
         let q = flight::quaternion([0.0, alpha, i.heading]);
-        let c = flight::dcm(q);
-        let v = [
-            c[0][0] * vb[0] + c[1][0] * vb[1] + c[2][0] * vb[2],
-            c[0][1] * vb[0] + c[1][1] * vb[1] + c[2][1] * vb[2],
-            c[0][2] * vb[0] + c[1][2] * vb[1] + c[2][2] * vb[2],
-        ];
+        // Steady relative to the air: the inertial velocity adds the wind the
+        // master set before initialization.
+        let air = flight::mul_t(&flight::dcm(q), vb);
+        let w = self.u.wind;
+        let v = [air[0] + w[0], air[1] + w[1], air[2] + w[2]];
         let mut x = [0.0; N];
         x[ix::LAT] = i.latitude;
         x[ix::LON] = i.longitude;
@@ -460,10 +469,10 @@ impl ElhaspaFlight {
         let x = self.trim_state(z);
         let mut probe = self.clone();
         probe.gust.amplitude = 0.0;
-        probe.u_held.wind = [0.0; 3];
-        // Torque = what the propellers need at this state.
-        let vb = flight::dcm([x[ix::Q], x[ix::Q + 1], x[ix::Q + 2], x[ix::Q + 3]]);
-        let u_air = vb[0][0] * x[ix::V] + vb[0][1] * x[ix::V + 1] + vb[0][2] * x[ix::V + 2];
+        probe.u_held.wind = self.u.wind;
+        // Torque = what the propellers need at this state (axial airspeed
+        // V cos α cos β).
+        let u_air = self.init.airspeed * z[0].cos() * z[1].cos();
         let q = prop.thrust_torque(z[5], u_air, x[ix::ALT]).1;
         probe.u_held.torque_command = [q, q];
         probe.u_held.surface_command = [
@@ -539,8 +548,7 @@ impl ElhaspaFlight {
             ));
         }
         let x = self.trim_state(&z);
-        let c = flight::dcm([x[ix::Q], x[ix::Q + 1], x[ix::Q + 2], x[ix::Q + 3]]);
-        let u_air = c[0][0] * x[ix::V] + c[0][1] * x[ix::V + 1] + c[0][2] * x[ix::V + 2];
+        let u_air = self.init.airspeed * z[0].cos() * z[1].cos();
         let (thrust, q) = prop.thrust_torque(z[5], u_air, x[ix::ALT]);
         // Motor command for a shaft torque q: ideal motors take q; the real
         // ones need the friction on top (Newton on the smooth motor model).
@@ -553,6 +561,13 @@ impl ElhaspaFlight {
                     let f0 = m.operate(c, z[5]).shaft_torque - q;
                     let f1 = m.operate(c + 1e-6, z[5]).shaft_torque - q;
                     c -= f0 / ((f1 - f0) / 1e-6);
+                }
+                let got = m.operate(c, z[5]).shaft_torque;
+                if !(c.is_finite() && (got - q).abs() <= 1e-6 * q.abs().max(1.0)) {
+                    return Err(format!(
+                        "no trim: the propellers need {q} N.m at {} rad/s, which the motors (motorMaxTorque = {} N.m, friction included) cannot deliver",
+                        z[5], m.max_torque
+                    ));
                 }
                 *c_k = c;
             }
@@ -633,7 +648,7 @@ fn outputs(x: &[f64; N], e: &Eval, prev: &Outputs, gust: f64, h_ref: f64) -> Out
         alpha: e.alpha,
         alpha_kinematic: e.alpha_kinematic,
         beta: e.beta,
-        track: v[1].atan2(v[0]).rem_euclid(2.0 * std::f64::consts::PI),
+        track: v[1].atan2(v[0]),
         flight_path: (-v[2]).atan2(v[0].hypot(v[1])),
         load_factor: [
             e.specific_force[0] / g0,
@@ -763,7 +778,7 @@ impl Model for ElhaspaFlight {
                 [
                     "Roll angle phi (3-2-1 Euler angles NED to body)",
                     "Pitch angle theta",
-                    "Yaw angle psi (heading of the body x axis), in [0, 2 pi)"
+                    "Yaw angle psi (heading of the body x axis), in (-pi, pi]"
                 ][n - 1]
             )
         );
@@ -799,7 +814,7 @@ impl Model for ElhaspaFlight {
             .output()
             .unit("rad")
             .display_unit("deg")
-            .describe("Track angle over ground from North through East, in [0, 2 pi)");
+            .describe("Track angle over ground from North through East, in (-pi, pi]");
         d.real("flightPathAngle", |m| &mut m.y.flight_path)
             .output()
             .unit("rad")
@@ -1259,9 +1274,8 @@ impl Model for ElhaspaFlight {
 
     fn update(&mut self, time: f64) -> Result<(), String> {
         self.sync_derived()?;
-        // Inputs do not move the sun or the panels: the harvest stays valid
-        // unless the time changed. (A directional derivative with respect to
-        // a state perturbs the state: recompute then too.)
+        // The harvest follows the state (a directional derivative perturbs
+        // the state) and the time.
         self.update_harvest(time);
         self.refresh_outputs(time)
     }
@@ -1401,5 +1415,42 @@ mod tests {
         m.x[ix::V + 2] += 0.1;
         m.update(0.0).unwrap();
         assert!((m.dx[ix::V + 2] - d0[ix::V + 2]).abs() > 1e-3);
+    }
+
+    /// The default airframe and panel layout are those of the geometry the
+    /// aerodynamic data were computed for (recorded in aero.json), not
+    /// copies that could drift apart.
+    #[test]
+    fn defaults_match_the_geometry_of_the_aero_data() {
+        let text =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/aero.json"))
+                .unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let g = &v["geometry"];
+        let f = Airframe::default();
+        for k in 0..2 {
+            for j in 0..3 {
+                let p = g["propellers"][k][j].as_f64().unwrap();
+                assert!(
+                    (p - f.propeller_position[k][j]).abs() < 1e-9,
+                    "propeller {k} {j}"
+                );
+            }
+        }
+        let w = &g["wing"];
+        let i = w["incidence_deg"].as_f64().unwrap().to_radians();
+        let d = w["outer_dihedral_deg"].as_f64().unwrap().to_radians();
+        let s = Side::default();
+        let flat = energy::system::wing_normal(i, 0.0);
+        let outer = energy::system::wing_normal(i, d);
+        for j in 0..3 {
+            let want = if j < 2 { flat } else { outer };
+            for c in 0..3 {
+                assert!((s.panels[j].normal[c] - want[c]).abs() < 1e-12, "panel {j}");
+            }
+        }
+        // The outer panel starts where the dihedral does.
+        let inner = w["inner_half_span"].as_f64().unwrap();
+        assert!(s.panels[1].position[1] < inner && s.panels[2].position[1] > inner);
     }
 }
