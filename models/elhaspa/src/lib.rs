@@ -1445,8 +1445,8 @@ mod tests {
         let outer = energy::system::wing_normal(i, d);
         for j in 0..3 {
             let want = if j < 2 { flat } else { outer };
-            for c in 0..3 {
-                assert!((s.panels[j].normal[c] - want[c]).abs() < 1e-12, "panel {j}");
+            for (n, w) in s.panels[j].normal.iter().zip(want) {
+                assert!((n - w).abs() < 1e-12, "panel {j}");
             }
         }
         // The outer panel starts where the dihedral does.
