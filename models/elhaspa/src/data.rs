@@ -193,8 +193,14 @@ impl AeroData {
         for i in 0..8 {
             let (lo, hi) = self.envelope[i];
             let xi = smooth_clamp(x[i], lo, hi, ENVELOPE_CLAMP_WIDTH * (hi - lo));
-            if i != 0 {
-                beyond[i] = x[i] - xi;
+            // Inside, x − x_c is the clamp's own pull towards the middle,
+            // e^{−d/w}·w at distance d from an edge; below 1e-9 of the range
+            // (about 15 widths inside) its first-order term is dropped (at
+            // most 1e-9 of a coefficient's variation over the envelope) and
+            // the gradient, the costly part, is skipped.
+            let d = x[i] - xi;
+            if i != 0 && d.abs() > 1e-9 * (hi - lo) {
+                beyond[i] = d;
             }
             for e in 1..=self.max_exponent {
                 pw[i][e] = pw[i][e - 1] * xi;

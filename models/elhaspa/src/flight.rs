@@ -144,6 +144,15 @@ pub enum Supply<'a> {
         /// `[left, right]`.
         harvest: &'a [Harvest; 2],
     },
+    /// The motors of the energy system with the batteries' state-of-charge
+    /// rates frozen over the step (computed once at its start with
+    /// [`Supply::Energy`]): only the motor model is evaluated.
+    Motors {
+        /// `[left, right]`.
+        sides: &'a [Side; 2],
+        /// dSOC/dt of both batteries [1/s].
+        soc_rate: [f64; 2],
+    },
     /// Ideal motors: the shaft torque is the command.
     Ideal,
 }
@@ -396,6 +405,15 @@ pub fn evaluate(ctx: &Context, t: f64, x: &[f64; N], dx: &mut [f64; N]) -> Resul
     }
     match ctx.supply {
         Supply::Ideal => motor_torque = ctx.inputs.torque_command,
+        Supply::Motors { sides, soc_rate: r } => {
+            for k in 0..2 {
+                motor_torque[k] = sides[k]
+                    .motor
+                    .operate(ctx.inputs.torque_command[k], omega[k])
+                    .shaft_torque;
+            }
+            soc_rate = r;
+        }
         Supply::Energy {
             sides,
             tables,

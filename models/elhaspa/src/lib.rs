@@ -171,6 +171,11 @@ pub struct ElhaspaFlight {
     harvest: [Harvest; 2],
     /// The time `harvest` was computed for (with the current state).
     harvest_at: Option<f64>,
+    /// dSOC/dt from the last output evaluation, the time and the inputs it
+    /// was evaluated for: the next step starts from it when both still hold.
+    soc_rate: [f64; 2],
+    soc_rate_at: Option<f64>,
+    soc_rate_inputs: Inputs,
     /// Potential energy reference: ∫ g dh is evaluated from altitude0.
     reference_altitude: f64,
 }
@@ -221,6 +226,9 @@ impl Default for ElhaspaFlight {
             sides: [side.mirrored(), side],
             harvest: [Harvest::default(); 2],
             harvest_at: None,
+            soc_rate: [0.0; 2],
+            soc_rate_at: None,
+            soc_rate_inputs: Inputs::default(),
             reference_altitude: 0.0,
         };
         // A valid state before any trim (level at the initial condition with
@@ -362,6 +370,10 @@ impl ElhaspaFlight {
             self.gust.upward(t),
             self.reference_altitude,
         );
+        self.soc_rate = [dx[ix::SOC], dx[ix::SOC + 1]];
+        self.soc_rate_at = Some(t);
+        // dx (and so the rate) is for the current inputs (see above).
+        self.soc_rate_inputs = self.u;
         self.dx = dx;
         Ok(())
     }
@@ -1288,7 +1300,29 @@ impl Model for ElhaspaFlight {
         }
         self.u_held = self.u;
         let (aero, prop) = self.data().map_err(StepError::Error)?;
-        let ctx = self.context(aero, prop, self.supply());
+        // The batteries change over hours: their current is solved once at
+        // the start of the step (with its inputs) and the states of charge
+        // advance with it, while the motors, shafts and airframe go through
+        // every RK4 stage (explicit Euler for the charge at the
+        // communication step; it moves by about 1e-7 per 0.01 s).
+        let supply = match self.supply() {
+            Supply::Energy { sides, .. } => {
+                // The last output evaluation left the rate at this state and
+                // time; reuse it when it was for these inputs.
+                let soc_rate = if self.soc_rate_at == Some(t) && self.soc_rate_inputs == self.u {
+                    self.soc_rate
+                } else {
+                    let start = self.context(aero, prop, self.supply());
+                    let mut dx0 = [0.0; N];
+                    flight::evaluate(&start, t, &self.x, &mut dx0)
+                        .map_err(|e| StepError::Discard(format!("at t = {t} s: {e}")))?;
+                    [dx0[ix::SOC], dx0[ix::SOC + 1]]
+                };
+                Supply::Motors { sides, soc_rate }
+            }
+            other => other,
+        };
+        let ctx = self.context(aero, prop, supply);
         let mut failure: Option<String> = None;
         let mut f = |t: f64, x: &[f64; N], dx: &mut [f64; N]| {
             if let Err(e) = flight::evaluate(&ctx, t, x, dx) {
@@ -1351,6 +1385,22 @@ impl Model for ElhaspaFlight {
         let mut d = [self.y.direct_irradiance];
         v.reals("directIrradiance", &mut d);
         self.y.direct_irradiance = d[0];
+        // The state-of-charge rate cache (a restored state must not meet a
+        // stale one of this instance).
+        let mut r = [
+            self.soc_rate[0],
+            self.soc_rate[1],
+            self.soc_rate_at.unwrap_or(0.0),
+        ];
+        let mut valid = [self.soc_rate_at.is_some()];
+        v.reals("socRate", &mut r);
+        v.booleans("socRate.valid", &mut valid);
+        self.soc_rate = [r[0], r[1]];
+        self.soc_rate_at = valid[0].then_some(r[2]);
+        let c = &mut self.soc_rate_inputs;
+        v.reals("socRate.surfaces", &mut c.surface_command);
+        v.reals("socRate.torques", &mut c.torque_command);
+        v.reals("socRate.wind", &mut c.wind);
     }
 }
 
