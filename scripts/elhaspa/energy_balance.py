@@ -43,9 +43,8 @@ import shutil
 import sys
 
 import fmpy
-from fmpy import calloc, free
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2StepFinishedTYPE)
+
+from .fmu import instantiate
 
 DEG = math.pi / 180.0
 G0 = 9.80665
@@ -142,20 +141,8 @@ class EnergyFmu:
     def run(self, label, date, flight: Flight, step, params=None, stop=86_400.0) -> Run:
         year, month, day = date
         trim = level_turn(flight)
-        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                        modelIdentifier=self.md.coSimulation.modelIdentifier,
-                        instanceName=label)
         messages = []
-
-        def logger(env, name, status, category, message):
-            messages.append(message.decode("utf-8", "replace"))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        cb.stepFinished = fmi2StepFinishedTYPE()
-        fmu.instantiate(callbacks=cb)
+        fmu = instantiate(self.md, self.unzipdir, label, messages)
         try:
             fmu.setupExperiment(startTime=0.0)
             fmu.setInteger([self.vr["startYear"], self.vr["startMonth"], self.vr["startDay"]],

@@ -31,9 +31,8 @@ import shutil
 import sys
 
 import fmpy
-from fmpy import calloc, free
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2StepFinishedTYPE)
+
+from .fmu import instantiate
 
 DEG = math.pi / 180.0
 G0 = 9.80665
@@ -70,16 +69,7 @@ class Flight:
         self.unzipdir = fmpy.extract(str(self.path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=name)
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(self._log)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        cb.stepFinished = fmi2StepFinishedTYPE()
-        self._cb = cb
-        self.fmu.instantiate(callbacks=cb)
+        self.fmu = instantiate(self.md, self.unzipdir, name, self.messages)
         self.fmu.setupExperiment(startTime=0.0)
         if integers:
             self.fmu.setInteger([self.vr[k] for k in integers], list(integers.values()))
@@ -92,9 +82,6 @@ class Flight:
         self.in_vr = [self.vr[n] for n in SURFACES]
         self.out_vr = [self.vr[n] for n in OUTPUTS]
         self._do_step = self.fmu._functions["fmi2DoStep"]
-
-    def _log(self, env, name, status, category, message):
-        self.messages.append(message.decode("utf-8", "replace"))
 
     def get(self, names):
         return self.fmu.getReal([self.vr[n] for n in names])

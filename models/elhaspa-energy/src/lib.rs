@@ -18,19 +18,15 @@
 
 #![deny(unsafe_code)]
 
-use energy::battery::BatteryTables;
-use energy::declare::{panel_name, HasEnergySystem};
-use energy::{PowerFlows, Side, PANELS};
-use environment::solar::{ned_to_body, panel_irradiance, solar_state, AirmassModel, SolarState};
+use energy::declare::{
+    airmass, check_setting, panel_name, HasEnergySystem, HasSolarSetting, AIRMASS_KASTEN_YOUNG,
+};
+use energy::{PowerFlows, Side, Sides, PANELS};
+use environment::solar::{ned_to_body, panel_irradiance, solar_state, SolarState};
 use environment::sun::Epoch;
 use environment::{Atmosphere, SmoothIsa};
 use fmu_core::integrators::rk4_integrate_checked;
 use fmu_core::{Declarer, Model, ModelInfo, StateVisitor, StepError};
-
-/// `airmassModel` enumeration: Kasten–Young 1989 on the apparent zenith.
-pub const AIRMASS_KASTEN_YOUNG: i32 = 1;
-/// `airmassModel` enumeration: Young 1994 on the true zenith.
-pub const AIRMASS_YOUNG_1994: i32 = 2;
 
 /// Inputs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -130,10 +126,8 @@ pub struct ElhaspaEnergy {
     u: Inputs,
     soc: [f64; 2],
     y: Outputs,
-    /// Built from `side.battery` by `initialize`.
-    tables: BatteryTables,
-    /// `[left, right]`, built by `initialize`.
-    sides: [Side; 2],
+    /// Both sides and the battery tables, built from `side` by `initialize`.
+    derived: Sides,
     /// Calculated: usable battery energy per side [J].
     battery_energy: f64,
     /// Calculated: cell area per side [m²].
@@ -143,9 +137,7 @@ pub struct ElhaspaEnergy {
 impl Default for ElhaspaEnergy {
     fn default() -> Self {
         let side = Side::default();
-        let tables = side
-            .check()
-            .expect("the default energy system is consistent");
+        let derived = Sides::new(&side).expect("the default energy system is consistent");
         let mut m = ElhaspaEnergy {
             epoch: Epoch {
                 year: 2013,
@@ -160,8 +152,7 @@ impl Default for ElhaspaEnergy {
             u: Inputs::default(),
             soc: [0.9; 2],
             y: Outputs::default(),
-            tables,
-            sides: [side.mirrored(), side],
+            derived,
             battery_energy: 0.0,
             solar_area: 0.0,
         };
@@ -176,14 +167,6 @@ impl Default for ElhaspaEnergy {
 }
 
 impl ElhaspaEnergy {
-    fn airmass(&self) -> AirmassModel {
-        if self.airmass_model == AIRMASS_YOUNG_1994 {
-            AirmassModel::Young1994
-        } else {
-            AirmassModel::KastenYoung1989
-        }
-    }
-
     fn calculate_parameters(&mut self) {
         let b = &self.side.battery;
         // ∫ V_oc dQ over SOC 0..1 (Simpson on 100 intervals of the C¹ table).
@@ -197,52 +180,22 @@ impl ElhaspaEnergy {
             } else {
                 2.0
             };
-            e += w * b.open_circuit_voltage(&self.tables, k as f64 / n as f64);
+            e += w * b.open_circuit_voltage(&self.derived.tables, k as f64 / n as f64);
         }
         self.battery_energy = e / (3.0 * n as f64) * b.capacity;
         let cells: f64 = self.side.panels.iter().map(|p| p.cells()).sum();
         self.solar_area = cells * self.side.cell.area;
     }
 
-    fn check_parameters(&self) -> Result<BatteryTables, String> {
-        self.epoch.check().map_err(|e| {
-            format!(
-                "parameters startYear, startMonth, startDay, startHourUTC = {}, {}, {}, {}: {e}",
-                self.epoch.year, self.epoch.month, self.epoch.day, self.epoch.hour_utc
-            )
-        })?;
+    fn check_parameters(&mut self) -> Result<Sides, String> {
         if !(self.solver_step > 0.0 && self.solver_step.is_finite()) {
             return Err(format!(
                 "parameter solverStep = {} s must be > 0",
                 self.solver_step
             ));
         }
-        for (k, s) in self.soc0.iter().enumerate() {
-            if !(0.0..=1.0).contains(s) {
-                return Err(format!(
-                    "parameter stateOfCharge0[{}] = {s} must be within [0, 1]",
-                    k + 1
-                ));
-            }
-        }
-        self.side.check()
-    }
-
-    /// Rebuilds what is derived from the energy parameters when they differ
-    /// from what it was built from (a deserialized FMU state brings its own
-    /// parameters).
-    ///
-    /// Parameters that fail the checks (possible only in the error state
-    /// after a failed initialization) leave the caches as they are, so that
-    /// every variable can still be read there.
-    fn sync_derived(&mut self) -> Result<(), String> {
-        if self.sides[1] != self.side {
-            if let Ok(tables) = self.side.check() {
-                self.tables = tables;
-                self.sides = [self.side.mirrored(), self.side];
-            }
-        }
-        Ok(())
+        check_setting(self)?;
+        Sides::new(&self.side)
     }
 
     /// The sun and both sides' power flows at simulation time `t` for the
@@ -257,11 +210,11 @@ impl ElhaspaEnergy {
             u.longitude,
             air.pressure,
             air.temperature,
-            self.airmass(),
+            airmass(self.airmass_model),
         );
         let sun_body = ned_to_body(u.euler, sun.sun_ned);
         let mut flows = [PowerFlows::default(); 2];
-        for (k, side) in self.sides.iter().enumerate() {
+        for (k, side) in self.derived.sides.iter().enumerate() {
             if soc[k].is_nan() || soc[k] < 0.0 {
                 return Err(format!(
                     "battery {} ({}) is empty (state of charge {}): the loads draw more than the solar generator and the battery can supply",
@@ -276,7 +229,7 @@ impl ElhaspaEnergy {
             }
             flows[k] = side
                 .flows(
-                    &self.tables,
+                    &self.derived.tables,
                     soc[k],
                     g,
                     u.torque_command[k],
@@ -328,6 +281,18 @@ use fmu_core::{declare_each as each, declare_each2 as each2};
 impl HasEnergySystem for ElhaspaEnergy {
     fn energy_side(&mut self) -> &mut Side {
         &mut self.side
+    }
+}
+
+impl HasSolarSetting for ElhaspaEnergy {
+    fn epoch(&mut self) -> &mut Epoch {
+        &mut self.epoch
+    }
+    fn airmass_model(&mut self) -> &mut i32 {
+        &mut self.airmass_model
+    }
+    fn initial_soc(&mut self) -> &mut [f64; 2] {
+        &mut self.soc0
     }
 }
 
@@ -517,55 +482,12 @@ impl Model for ElhaspaEnergy {
         );
 
         // Parameters: time and environment
-        d.integer("startYear", |m| &mut m.epoch.year)
-            .parameter()
-            .min(1901.0)
-            .max(2099.0)
-            .describe("UTC calendar year at simulation time 0");
-        d.integer("startMonth", |m| &mut m.epoch.month)
-            .parameter()
-            .min(1.0)
-            .max(12.0)
-            .describe("UTC calendar month at simulation time 0");
-        d.integer("startDay", |m| &mut m.epoch.day)
-            .parameter()
-            .min(1.0)
-            .max(31.0)
-            .describe("UTC day of the month at simulation time 0 (checked against the month)");
-        d.real("startHourUTC", |m| &mut m.epoch.hour_utc)
-            .parameter()
-            .unit("h")
-            .min(0.0)
-            .max(24.0)
-            .describe("UTC hour of day at simulation time 0");
-        let airmass = d.enumeration_type(
-            "AirmassModel",
-            "Relative airmass formula",
-            &[
-                (
-                    "kastenYoung1989",
-                    "Kasten-Young 1989 on the apparent zenith angle",
-                ),
-                ("young1994", "Young 1994 on the true zenith angle"),
-            ],
-        );
-        d.enumeration("airmassModel", airmass, |m| &mut m.airmass_model)
-            .parameter()
-            .describe("Relative airmass formula for the atmospheric extinction");
+        energy::declare::declare_epoch(d);
+        energy::declare::declare_airmass_model(d);
 
         // Parameters: both sides' energy systems (shared with ElhaspaFlight)
         energy::declare::declare_parameters(d);
-        each!(
-            d.real,
-            "stateOfCharge0[{}]",
-            [0, 1],
-            |m| m.soc0[K],
-            |b, n| b
-                .parameter()
-                .min(0.0)
-                .max(1.0)
-                .describe(&format!("Initial state of charge of battery {n}"))
-        );
+        energy::declare::declare_initial_soc(d);
         // Solver
         d.real("solverStep", |m| &mut m.solver_step)
             .parameter()
@@ -693,8 +615,7 @@ impl Model for ElhaspaEnergy {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.tables = self.check_parameters()?;
-        self.sides = [self.side.mirrored(), self.side];
+        self.derived = self.check_parameters()?;
         self.calculate_parameters();
         self.soc = self.soc0;
         self.y = self.outputs(start_time)?;
@@ -702,13 +623,13 @@ impl Model for ElhaspaEnergy {
     }
 
     fn update(&mut self, time: f64) -> Result<(), String> {
-        self.sync_derived()?;
+        self.derived.sync(&self.side);
         self.y = self.outputs(time)?;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        self.sync_derived().map_err(StepError::Error)?;
+        self.derived.sync(&self.side);
         let mut failure: Option<String> = None;
         let mut f = |t: f64, soc: &[f64; 2], dsoc: &mut [f64; 2]| match self.evaluate(t, *soc) {
             Ok((_, flows)) => {

@@ -25,10 +25,9 @@ pub mod flight;
 pub mod wgs84;
 
 use data::{AeroData, PropellerData, AERO_FILE, PROPELLER_FILE};
-use energy::battery::BatteryTables;
-use energy::declare::HasEnergySystem;
-use energy::{Harvest, Side, PANELS};
-use environment::solar::{panel_irradiance, solar_state, AirmassModel};
+use energy::declare::{airmass, check_setting, HasEnergySystem, HasSolarSetting};
+use energy::{Harvest, Side, Sides, PANELS};
+use environment::solar::{panel_irradiance, solar_state};
 use environment::sun::Epoch;
 use environment::{Atmosphere, SmoothIsa};
 use flight::{ix, Airframe, Context, Eval, Gust, Inputs, Supply, N};
@@ -165,8 +164,8 @@ pub struct ElhaspaFlight {
     trim: Trim,
     aero: Option<Arc<AeroData>>,
     prop: Option<Arc<PropellerData>>,
-    tables: BatteryTables,
-    sides: [Side; 2],
+    /// Both sides and the battery tables, built from `side` by `initialize`.
+    derived: Sides,
     /// The panels' harvest, computed at the start of each communication step.
     harvest: [Harvest; 2],
     /// The time `harvest` was computed for (with the current state).
@@ -183,9 +182,7 @@ pub struct ElhaspaFlight {
 impl Default for ElhaspaFlight {
     fn default() -> Self {
         let side = Side::default();
-        let tables = side
-            .check()
-            .expect("the default energy system is consistent");
+        let derived = Sides::new(&side).expect("the default energy system is consistent");
         let mut m = ElhaspaFlight {
             frame: Airframe::default(),
             init: Initial0 {
@@ -222,8 +219,7 @@ impl Default for ElhaspaFlight {
             trim: Trim::default(),
             aero: None,
             prop: None,
-            tables,
-            sides: [side.mirrored(), side],
+            derived,
             harvest: [Harvest::default(); 2],
             harvest_at: None,
             soc_rate: [0.0; 2],
@@ -245,6 +241,18 @@ const TRIM_GUESS: [f64; 6] = [-0.087_266_462_599_716_48, 0.0, 0.0, 0.0, 0.0, 70.
 impl HasEnergySystem for ElhaspaFlight {
     fn energy_side(&mut self) -> &mut Side {
         &mut self.side
+    }
+}
+
+impl HasSolarSetting for ElhaspaFlight {
+    fn epoch(&mut self) -> &mut Epoch {
+        &mut self.epoch
+    }
+    fn airmass_model(&mut self) -> &mut i32 {
+        &mut self.airmass_model
+    }
+    fn initial_soc(&mut self) -> &mut [f64; 2] {
+        &mut self.soc0
     }
 }
 
@@ -283,30 +291,13 @@ impl ElhaspaFlight {
         }
     }
 
-    /// Rebuilds what is derived from the energy parameters when they differ
-    /// from what it was built from (a deserialized FMU state brings its own
-    /// parameters; the checks passed when that state's instance initialised).
-    ///
-    /// Parameters that fail the checks (possible only in the error state
-    /// after a failed initialization) leave the caches as they are, so that
-    /// every variable can still be read there.
-    fn sync_derived(&mut self) -> Result<(), String> {
-        if self.sides[1] != self.side {
-            if let Ok(tables) = self.side.check() {
-                self.tables = tables;
-                self.sides = [self.side.mirrored(), self.side];
-            }
-        }
-        Ok(())
-    }
-
     fn supply(&self) -> Supply<'_> {
         if self.power_supply == SUPPLY_IDEAL {
             Supply::Ideal
         } else {
             Supply::Energy {
-                sides: &self.sides,
-                tables: &self.tables,
+                sides: &self.derived.sides,
+                tables: &self.derived.tables,
                 harvest: &self.harvest,
             }
         }
@@ -317,11 +308,7 @@ impl ElhaspaFlight {
         self.harvest_at = Some(t);
         let air = SmoothIsa::default().at_geometric(self.x[ix::ALT]);
         let d = self.epoch.day_number(t);
-        let model = if self.airmass_model == 2 {
-            AirmassModel::Young1994
-        } else {
-            AirmassModel::KastenYoung1989
-        };
+        let model = airmass(self.airmass_model);
         let sun = solar_state(
             d,
             self.x[ix::LAT],
@@ -339,10 +326,10 @@ impl ElhaspaFlight {
         let s_b = flight::mul(&flight::dcm(q), sun.sun_ned);
         for k in 0..2 {
             let mut g = [0.0; PANELS];
-            for (j, p) in self.sides[k].panels.iter().enumerate() {
+            for (j, p) in self.derived.sides[k].panels.iter().enumerate() {
                 g[j] = panel_irradiance(sun.direct_irradiance, s_b, p.unit_normal());
             }
-            self.harvest[k] = self.sides[k].harvest(g);
+            self.harvest[k] = self.derived.sides[k].harvest(g);
         }
         self.y.direct_irradiance = sun.direct_irradiance;
     }
@@ -378,13 +365,7 @@ impl ElhaspaFlight {
         Ok(())
     }
 
-    fn check_parameters(&self) -> Result<BatteryTables, String> {
-        self.epoch.check().map_err(|e| {
-            format!(
-                "parameters startYear, startMonth, startDay, startHourUTC = {}, {}, {}, {}: {e}",
-                self.epoch.year, self.epoch.month, self.epoch.day, self.epoch.hour_utc
-            )
-        })?;
+    fn check_parameters(&mut self) -> Result<Sides, String> {
         let f = &self.frame;
         let [ixx, iyy, izz, ixz] = f.inertia;
         let valid = f.mass > 0.0 && ixx > 0.0 && iyy > 0.0 && izz > 0.0 && ixx * izz > ixz * ixz;
@@ -428,15 +409,8 @@ impl ElhaspaFlight {
                 self.solver_step
             ));
         }
-        for (k, s) in self.soc0.iter().enumerate() {
-            if !(0.0..=1.0).contains(s) {
-                return Err(format!(
-                    "parameter stateOfCharge0[{}] = {s} must be within [0, 1]",
-                    k + 1
-                ));
-            }
-        }
-        self.side.check()
+        check_setting(self)?;
+        Sides::new(&self.side)
     }
 
     /// The state of steady, straight, wings-level flight for the trim
@@ -566,7 +540,7 @@ impl ElhaspaFlight {
         // ones need the friction on top (Newton on the smooth motor model).
         let mut cmd = [q; 2];
         if self.power_supply == SUPPLY_ENERGY {
-            for (c_k, side) in cmd.iter_mut().zip(&self.sides) {
+            for (c_k, side) in cmd.iter_mut().zip(&self.derived.sides) {
                 let m = &side.motor;
                 let mut c = q + m.friction_torque + m.friction_viscous * z[5];
                 for _ in 0..20 {
@@ -979,27 +953,7 @@ impl Model for ElhaspaFlight {
             .unit("rad")
             .display_unit("deg")
             .describe("Initial heading");
-        d.integer("startYear", |m| &mut m.epoch.year)
-            .parameter()
-            .min(1901.0)
-            .max(2099.0)
-            .describe("UTC calendar year at simulation time 0");
-        d.integer("startMonth", |m| &mut m.epoch.month)
-            .parameter()
-            .min(1.0)
-            .max(12.0)
-            .describe("UTC calendar month at simulation time 0");
-        d.integer("startDay", |m| &mut m.epoch.day)
-            .parameter()
-            .min(1.0)
-            .max(31.0)
-            .describe("UTC day of the month at simulation time 0");
-        d.real("startHourUTC", |m| &mut m.epoch.hour_utc)
-            .parameter()
-            .unit("h")
-            .min(0.0)
-            .max(24.0)
-            .describe("UTC hour of day at simulation time 0");
+        energy::declare::declare_epoch(d);
 
         // Parameters: model variants
         let aero = d.enumeration_type("AeroModel", "Aerodynamic polynomial set", &[
@@ -1023,20 +977,7 @@ impl Model for ElhaspaFlight {
         d.enumeration("environmentModel", env, |m| &mut m.environment_model)
             .parameter()
             .describe("Atmosphere or the vacuum test case");
-        let airmass = d.enumeration_type(
-            "AirmassModel",
-            "Relative airmass formula",
-            &[
-                (
-                    "kastenYoung1989",
-                    "Kasten-Young 1989 on the apparent zenith angle",
-                ),
-                ("young1994", "Young 1994 on the true zenith angle"),
-            ],
-        );
-        d.enumeration("airmassModel", airmass, |m| &mut m.airmass_model)
-            .parameter()
-            .describe("Relative airmass formula for the atmospheric extinction");
+        energy::declare::declare_airmass_model(d);
 
         // Parameters: airframe
         d.real("mass", |m| &mut m.frame.mass)
@@ -1122,17 +1063,7 @@ impl Model for ElhaspaFlight {
 
         // Parameters: energy system
         energy::declare::declare_parameters(d);
-        each!(
-            d.real,
-            "stateOfCharge0[{}]",
-            [0, 1],
-            |m| m.soc0[K],
-            |b, n| b
-                .parameter()
-                .min(0.0)
-                .max(1.0)
-                .describe(&format!("Initial state of charge of battery {n}"))
-        );
+        energy::declare::declare_initial_soc(d);
         d.real("solverStep", |m| &mut m.solver_step)
             .parameter()
             .unit("s")
@@ -1273,8 +1204,7 @@ impl Model for ElhaspaFlight {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.tables = self.check_parameters()?;
-        self.sides = [self.side.mirrored(), self.side];
+        self.derived = self.check_parameters()?;
         self.gust.airspeed = self.init.airspeed;
         self.reference_altitude = self.init.altitude;
         // In initialization mode the outputs follow the inputs set so far.
@@ -1285,7 +1215,7 @@ impl Model for ElhaspaFlight {
     }
 
     fn update(&mut self, time: f64) -> Result<(), String> {
-        self.sync_derived()?;
+        self.derived.sync(&self.side);
         // The harvest follows the state (a directional derivative perturbs
         // the state) and the time.
         self.update_harvest(time);
@@ -1293,7 +1223,7 @@ impl Model for ElhaspaFlight {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        self.sync_derived().map_err(StepError::Error)?;
+        self.derived.sync(&self.side);
         // The last step (or initialization) left the harvest at t.
         if self.harvest_at != Some(t) {
             self.update_harvest(t);

@@ -2,7 +2,10 @@
 //! for every FMU that contains it (ElhaspaEnergy, ElhaspaFlight), so that
 //! their names, units and descriptions cannot drift apart.
 
+use crate::battery::BatteryTables;
 use crate::Side;
+use environment::solar::AirmassModel;
+use environment::sun::Epoch;
 use fmu_core::{declare_each as each, declare_each2 as each2, Declarer};
 
 /// What every assumed datum's description says.
@@ -13,6 +16,110 @@ pub const ASSUMED: &str = "assumption: ELHASPA's energy-system data are not publ
 pub trait HasEnergySystem {
     /// The right-hand side's data.
     fn energy_side(&mut self) -> &mut Side;
+}
+
+/// A model that also holds the UTC start, the airmass choice and the two
+/// batteries' initial states of charge (both ELHASPA FMUs).
+pub trait HasSolarSetting: HasEnergySystem {
+    /// UTC date and hour at simulation time 0.
+    fn epoch(&mut self) -> &mut Epoch;
+    /// `airmassModel` ([`AIRMASS_KASTEN_YOUNG`] or [`AIRMASS_YOUNG_1994`]).
+    fn airmass_model(&mut self) -> &mut i32;
+    /// `stateOfCharge0[1..2]`.
+    fn initial_soc(&mut self) -> &mut [f64; 2];
+}
+
+/// `airmassModel` enumeration: Kasten–Young 1989 on the apparent zenith.
+pub const AIRMASS_KASTEN_YOUNG: i32 = 1;
+/// `airmassModel` enumeration: Young 1994 on the true zenith.
+pub const AIRMASS_YOUNG_1994: i32 = 2;
+
+/// The airmass formula of an `airmassModel` value.
+pub fn airmass(model: i32) -> AirmassModel {
+    if model == AIRMASS_YOUNG_1994 {
+        AirmassModel::Young1994
+    } else {
+        AirmassModel::KastenYoung1989
+    }
+}
+
+/// Declares `startYear`, `startMonth`, `startDay`, `startHourUTC`.
+pub fn declare_epoch<M: HasSolarSetting>(d: &mut Declarer<M>) {
+    d.integer("startYear", |m| &mut m.epoch().year)
+        .parameter()
+        .min(1901.0)
+        .max(2099.0)
+        .describe("UTC calendar year at simulation time 0");
+    d.integer("startMonth", |m| &mut m.epoch().month)
+        .parameter()
+        .min(1.0)
+        .max(12.0)
+        .describe("UTC calendar month at simulation time 0");
+    d.integer("startDay", |m| &mut m.epoch().day)
+        .parameter()
+        .min(1.0)
+        .max(31.0)
+        .describe("UTC day of the month at simulation time 0 (checked against the month)");
+    d.real("startHourUTC", |m| &mut m.epoch().hour_utc)
+        .parameter()
+        .unit("h")
+        .min(0.0)
+        .max(24.0)
+        .describe("UTC hour of day at simulation time 0");
+}
+
+/// Declares the `airmassModel` enumeration parameter.
+pub fn declare_airmass_model<M: HasSolarSetting>(d: &mut Declarer<M>) {
+    let airmass = d.enumeration_type(
+        "AirmassModel",
+        "Relative airmass formula",
+        &[
+            (
+                "kastenYoung1989",
+                "Kasten-Young 1989 on the apparent zenith angle",
+            ),
+            ("young1994", "Young 1994 on the true zenith angle"),
+        ],
+    );
+    d.enumeration("airmassModel", airmass, |m| m.airmass_model())
+        .parameter()
+        .describe("Relative airmass formula for the atmospheric extinction");
+}
+
+/// Declares `stateOfCharge0[1..2]`.
+pub fn declare_initial_soc<M: HasSolarSetting>(d: &mut Declarer<M>) {
+    each!(
+        d.real,
+        "stateOfCharge0[{}]",
+        [0, 1],
+        |m| m.initial_soc()[K],
+        |b, n| b
+            .parameter()
+            .min(0.0)
+            .max(1.0)
+            .describe(&format!("Initial state of charge of battery {n}"))
+    );
+}
+
+/// Checks the UTC start, the initial states of charge and the energy system
+/// of `m`, naming the parameters; returns the battery tables.
+pub fn check_setting<M: HasSolarSetting>(m: &mut M) -> Result<BatteryTables, String> {
+    let e = *m.epoch();
+    e.check().map_err(|err| {
+        format!(
+            "parameters startYear, startMonth, startDay, startHourUTC = {}, {}, {}, {}: {err}",
+            e.year, e.month, e.day, e.hour_utc
+        )
+    })?;
+    for (k, s) in m.initial_soc().iter().enumerate() {
+        if !(0.0..=1.0).contains(s) {
+            return Err(format!(
+                "parameter stateOfCharge0[{}] = {s} must be within [0, 1]",
+                k + 1
+            ));
+        }
+    }
+    m.energy_side().check()
 }
 
 /// The name of panel `n` (1-based) of the default layout.

@@ -32,4 +32,4 @@ pub mod motor;
 pub mod solar;
 pub mod system;
 
-pub use system::{Harvest, PowerFlows, Side, PANELS};
+pub use system::{Harvest, PowerFlows, Side, Sides, PANELS};

@@ -84,6 +84,39 @@ impl Default for Side {
     }
 }
 
+/// Both sides built from the right-hand side's data, with the battery
+/// tables: what a model derives from its energy parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sides {
+    /// `[left, right]`.
+    pub sides: [Side; 2],
+    /// The battery tables.
+    pub tables: BatteryTables,
+}
+
+impl Sides {
+    /// Checks `right` and builds both sides from it.
+    pub fn new(right: &Side) -> Result<Sides, String> {
+        Ok(Sides {
+            tables: right.check()?,
+            sides: [right.mirrored(), *right],
+        })
+    }
+
+    /// Rebuilds from `right` when it differs from what this was built from
+    /// (a deserialized FMU state brings its own parameters). Parameters that
+    /// fail the checks (possible only in the error state after a failed
+    /// initialization) leave it as it is, so that every variable can still
+    /// be read there.
+    pub fn sync(&mut self, right: &Side) {
+        if self.sides[1] != *right {
+            if let Ok(s) = Sides::new(right) {
+                *self = s;
+            }
+        }
+    }
+}
+
 /// What a side's panels could deliver at the maximum power points.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Harvest {
