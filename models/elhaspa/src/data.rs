@@ -25,20 +25,8 @@ pub const MAX_EXPONENT: usize = 8;
 
 /// `Σ_k c_k Π_i x_i^{e_ik}`, as read from the file.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Polynomial {
+struct Polynomial {
     terms: Vec<([u8; 8], f64)>,
-}
-
-impl Polynomial {
-    /// Number of monomials.
-    pub fn len(&self) -> usize {
-        self.terms.len()
-    }
-
-    /// Whether it has no monomial.
-    pub fn is_empty(&self) -> bool {
-        self.terms.is_empty()
-    }
 }
 
 /// One fitted model: CL, CD, Cm, CY, Cl, Cn, evaluated together: the
@@ -47,8 +35,8 @@ impl Polynomial {
 /// where a coefficient does not use the monomial), six independent sums.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AeroSet {
-    /// In the order of [`COEFFICIENTS`].
-    pub coefficients: [Polynomial; 6],
+    /// The highest exponent of any variable in the set.
+    max_exponent: usize,
     /// The factors `(variable, exponent)` of all monomials, one after another.
     factors: Vec<(u8, u8)>,
     /// Where each monomial's factors end in `factors`.
@@ -58,6 +46,7 @@ pub struct AeroSet {
 }
 
 impl AeroSet {
+    /// `coefficients` in the order of [`COEFFICIENTS`].
     fn new(coefficients: [Polynomial; 6]) -> AeroSet {
         let mut keys: Vec<[u8; 8]> = Vec::new();
         let mut rows: Vec<[f64; 6]> = Vec::new();
@@ -84,7 +73,12 @@ impl AeroSet {
             ends.push(factors.len() as u32);
         }
         AeroSet {
-            coefficients,
+            max_exponent: keys
+                .iter()
+                .flatten()
+                .map(|&e| e as usize)
+                .max()
+                .unwrap_or(0),
             factors,
             ends,
             rows,
@@ -264,14 +258,7 @@ impl AeroData {
             Ok(AeroSet::new(out.try_into().expect("six coefficients")))
         };
         let (paper, extended) = (set("paper")?, set("extended")?);
-        let max_exponent = [&paper, &extended]
-            .iter()
-            .flat_map(|s| s.coefficients.iter())
-            .flat_map(|p| p.terms.iter())
-            .flat_map(|(e, _)| e.iter())
-            .map(|&e| e as usize)
-            .max()
-            .unwrap_or(0);
+        let max_exponent = paper.max_exponent.max(extended.max_exponent);
         Ok(AeroData {
             area,
             span,
@@ -368,11 +355,6 @@ impl PropellerData {
     pub fn thrust_torque(&self, omega: f64, v: f64, h: f64) -> (f64, f64) {
         let at = self.thrust.locate(omega, v, h);
         (self.thrust.eval_at(&at), self.torque.eval_at(&at))
-    }
-
-    /// The grids (speed, airspeed, altitude).
-    pub fn grids(&self) -> (&[f64], &[f64], &[f64]) {
-        self.thrust.grids()
     }
 
     /// Parses `propeller.json`.

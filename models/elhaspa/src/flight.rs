@@ -317,15 +317,36 @@ fn inertia_solve(i: &[f64; 4], m: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-/// The angular momentum of airframe and rotors in NED [kg·m²/s].
-pub fn angular_momentum_ned(frame: &Airframe, x: &[f64; N]) -> [f64; 3] {
-    let c = dcm([x[ix::Q], x[ix::Q + 1], x[ix::Q + 2], x[ix::Q + 3]]);
-    let w = [x[ix::W], x[ix::W + 1], x[ix::W + 2]];
-    let mut h = inertia_mul(&frame.inertia, w);
+/// Both sides' energy flows at state `x` with the panels' `harvest` and the
+/// motor commands of `inputs`; fails when a battery is empty or cannot
+/// supply its bus.
+pub fn energy_flows(
+    sides: &[Side; 2],
+    tables: &BatteryTables,
+    harvest: &[Harvest; 2],
+    inputs: &Inputs,
+    x: &[f64; N],
+) -> Result<[PowerFlows; 2], String> {
+    let mut fl = [PowerFlows::default(); 2];
     for k in 0..2 {
-        h[0] += frame.propeller_inertia * frame.propeller_spin[k] * x[ix::SHAFT + k];
+        let soc = x[ix::SOC + k];
+        if soc.is_nan() || soc < 0.0 {
+            return Err(format!(
+                "battery {} is empty (state of charge {soc})",
+                k + 1
+            ));
+        }
+        fl[k] = sides[k]
+            .flows_with(
+                tables,
+                soc,
+                &harvest[k],
+                inputs.torque_command[k],
+                x[ix::SHAFT + k],
+            )
+            .map_err(|e| format!("side {}: {e}", k + 1))?;
     }
-    mul_t(&c, h)
+    Ok(fl)
 }
 
 /// Evaluates the right-hand side `dx` at time `t` and returns the derived
@@ -419,24 +440,8 @@ pub fn evaluate(ctx: &Context, t: f64, x: &[f64; N], dx: &mut [f64; N]) -> Resul
             tables,
             harvest,
         } => {
-            let mut fl = [PowerFlows::default(); 2];
+            let fl = energy_flows(sides, tables, harvest, ctx.inputs, x)?;
             for k in 0..2 {
-                let soc = x[ix::SOC + k];
-                if soc.is_nan() || soc < 0.0 {
-                    return Err(format!(
-                        "battery {} is empty (state of charge {soc})",
-                        k + 1
-                    ));
-                }
-                fl[k] = sides[k]
-                    .flows_with(
-                        tables,
-                        soc,
-                        &harvest[k],
-                        ctx.inputs.torque_command[k],
-                        omega[k],
-                    )
-                    .map_err(|e| format!("side {}: {e}", k + 1))?;
                 motor_torque[k] = fl[k].motor.shaft_torque;
                 soc_rate[k] = fl[k].soc_rate;
             }

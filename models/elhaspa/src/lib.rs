@@ -170,11 +170,6 @@ pub struct ElhaspaFlight {
     harvest: [Harvest; 2],
     /// The time `harvest` was computed for (with the current state).
     harvest_at: Option<f64>,
-    /// dSOC/dt from the last output evaluation, the time and the inputs it
-    /// was evaluated for: the next step starts from it when both still hold.
-    soc_rate: [f64; 2],
-    soc_rate_at: Option<f64>,
-    soc_rate_inputs: Inputs,
     /// Potential energy reference: ∫ g dh is evaluated from altitude0.
     reference_altitude: f64,
 }
@@ -222,9 +217,6 @@ impl Default for ElhaspaFlight {
             derived,
             harvest: [Harvest::default(); 2],
             harvest_at: None,
-            soc_rate: [0.0; 2],
-            soc_rate_at: None,
-            soc_rate_inputs: Inputs::default(),
             reference_altitude: 0.0,
         };
         // A valid state before any trim (level at the initial condition with
@@ -357,10 +349,6 @@ impl ElhaspaFlight {
             self.gust.upward(t),
             self.reference_altitude,
         );
-        self.soc_rate = [dx[ix::SOC], dx[ix::SOC + 1]];
-        self.soc_rate_at = Some(t);
-        // dx (and so the rate) is for the current inputs (see above).
-        self.soc_rate_inputs = self.u;
         self.dx = dx;
         Ok(())
     }
@@ -1236,18 +1224,14 @@ impl Model for ElhaspaFlight {
         // every RK4 stage (explicit Euler for the charge at the
         // communication step; it moves by about 1e-7 per 0.01 s).
         let supply = match self.supply() {
-            Supply::Energy { sides, .. } => {
-                // The last output evaluation left the rate at this state and
-                // time; reuse it when it was for these inputs.
-                let soc_rate = if self.soc_rate_at == Some(t) && self.soc_rate_inputs == self.u {
-                    self.soc_rate
-                } else {
-                    let start = self.context(aero, prop, self.supply());
-                    let mut dx0 = [0.0; N];
-                    flight::evaluate(&start, t, &self.x, &mut dx0)
-                        .map_err(|e| StepError::Discard(format!("at t = {t} s: {e}")))?;
-                    [dx0[ix::SOC], dx0[ix::SOC + 1]]
-                };
+            Supply::Energy {
+                sides,
+                tables,
+                harvest,
+            } => {
+                let flows = flight::energy_flows(sides, tables, harvest, &self.u, &self.x)
+                    .map_err(|e| StepError::Discard(format!("at t = {t} s: {e}")))?;
+                let soc_rate = [flows[0].soc_rate, flows[1].soc_rate];
                 Supply::Motors { sides, soc_rate }
             }
             other => other,
@@ -1315,22 +1299,6 @@ impl Model for ElhaspaFlight {
         let mut d = [self.y.direct_irradiance];
         v.reals("directIrradiance", &mut d);
         self.y.direct_irradiance = d[0];
-        // The state-of-charge rate cache (a restored state must not meet a
-        // stale one of this instance).
-        let mut r = [
-            self.soc_rate[0],
-            self.soc_rate[1],
-            self.soc_rate_at.unwrap_or(0.0),
-        ];
-        let mut valid = [self.soc_rate_at.is_some()];
-        v.reals("socRate", &mut r);
-        v.booleans("socRate.valid", &mut valid);
-        self.soc_rate = [r[0], r[1]];
-        self.soc_rate_at = valid[0].then_some(r[2]);
-        let c = &mut self.soc_rate_inputs;
-        v.reals("socRate.surfaces", &mut c.surface_command);
-        v.reals("socRate.torques", &mut c.torque_command);
-        v.reals("socRate.wind", &mut c.wind);
     }
 }
 

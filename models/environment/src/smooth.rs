@@ -1,9 +1,9 @@
 //! Smooth (C^∞) building blocks that replace kinks and switches.
 //!
 //! FMI 2.0 co-simulation has no events, so no model may branch on a
-//! continuous quantity (DESIGN.md §5). These functions are the smooth
-//! replacements used inside this crate; they are public because other
-//! models need the same shapes.
+//! continuous quantity (DESIGN.md §5). [`softplus`] and [`logistic`] are
+//! fmu-core's, re-exported; [`soft_knee`] computes both with one
+//! exponential for the smooth ISA.
 //!
 //! All functions take a transition *width* `w` (same unit as `x`, `w > 0`
 //! and finite). They are evaluated in forms that neither overflow nor lose
@@ -14,35 +14,9 @@
 //! algebraically identical expressions (for numerical stability); they do not
 //! switch between different functions.
 
-/// Softplus of width `w`: `sp_w(x) = w·ln(1 + e^{x/w})`.
-///
-/// A smooth `max(x, 0)`: `sp_w(x) − max(x, 0) ∈ (0, w·ln 2]`, the maximum
-/// reached at `x = 0`; `sp_w'(x) = σ_w(x)`, `sp_w''(x) = σ_w(x)·(1 − σ_w(x))/w ≤ 1/(4w)`.
-///
-/// Evaluated as `max(x, 0) + w·ln1p(e^{−|x|/w})` (DESIGN.md §5), exact to
-/// rounding for every finite `x`.
-#[inline]
-pub fn softplus(x: f64, w: f64) -> f64 {
-    x.max(0.0) + w * (-(x.abs() / w)).exp().ln_1p()
-}
-
-/// Logistic function of width `w`: `σ_w(x) = 1/(1 + e^{−x/w})`.
-///
-/// A smooth step from 0 to 1, `σ_w(0) = ½`, `σ_w(−x) = 1 − σ_w(x)`,
-/// `σ_w'(x) = σ_w(1 − σ_w)/w ≤ 1/(4w)`.
-///
-/// Evaluated as `1/(1 + e^{−|x|/w})` for `x ≥ 0` and `e^{−|x|/w}/(1 + e^{−|x|/w})`
-/// for `x < 0`, so that no exponential overflows and tiny values keep their
-/// full relative precision.
-#[inline]
-pub fn logistic(x: f64, w: f64) -> f64 {
-    let e = (-(x.abs() / w)).exp();
-    if x >= 0.0 {
-        1.0 / (1.0 + e)
-    } else {
-        e / (1.0 + e)
-    }
-}
+// softplus and logistic are fmu-core's (one definition for every crate);
+// soft_knee below fuses the two for the ISA's hot path.
+pub use fmu_core::smooth::{logistic, softplus};
 
 /// Softplus and logistic of one argument, sharing one exponential; see [`soft_knee`].
 #[derive(Debug, Clone, Copy, PartialEq)]
